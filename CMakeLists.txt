@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(fuzzy VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Fuzzy inference (Mamdani, Takagi-Sugeno) with JSON rule bases, and the MVFF marine navigator")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FUZZY_BUILD_CLI "Build the fuzzy command-line tool" ON)
+option(FUZZY_BUILD_MARINE "Build the marine (MVFF) layer and the mvff tool" ${PROJECT_IS_TOP_LEVEL})
+option(FUZZY_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(FUZZY_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(FUZZY_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+set(FUZZY_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
+
+include(GNUInstallDirs)
+
+# Warnings for the project's own targets only; not part of any exported interface.
+function(fuzzy_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
+                         $<$<BOOL:${FUZZY_WARNINGS_AS_ERRORS}>:-Werror>)
+endfunction()
+
+if(FUZZY_SANITIZE)
+  add_compile_options(-fsanitize=${FUZZY_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${FUZZY_SANITIZE})
+endif()
+
+# Where the rule files live in the source tree; tools fall back to it when run uninstalled.
+set(FUZZY_SOURCE_RULES_DIR "${PROJECT_SOURCE_DIR}/rules")
+
+add_subdirectory(fuzzy)
+
+if(FUZZY_BUILD_MARINE AND EXISTS "${PROJECT_SOURCE_DIR}/marine/CMakeLists.txt")
+  add_subdirectory(marine)
+endif()
+
+install(DIRECTORY rules/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fuzzy/rules FILES_MATCHING PATTERN "*.json")
+
+if(FUZZY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(FUZZY_BUILD_BENCHMARKS AND EXISTS "${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt")
+  add_subdirectory(bench)
+endif()

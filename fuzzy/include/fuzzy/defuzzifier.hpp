@@ -1,0 +1,55 @@
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "fuzzy/fuzzy_output.hpp"
+
+namespace fuzzy {
+
+/// Turns an aggregated fuzzy set (Mamdani) or a set of weighted crisp values (Sugeno) into
+/// one crisp number.
+class Defuzzifier {
+public:
+    Defuzzifier() = default;
+    Defuzzifier(const Defuzzifier&) = delete;
+    Defuzzifier& operator=(const Defuzzifier&) = delete;
+    virtual ~Defuzzifier() = default;
+
+    /// The type name used in rule files ("Centroid", "WeightedAverage", ...).
+    [[nodiscard]] virtual std::string_view type_name() const noexcept = 0;
+    /// True for WeightedAverage / WeightedSum, which combine Sugeno consequent values.
+    [[nodiscard]] virtual bool is_weighted() const noexcept { return false; }
+    /// Number of samples for integrating defuzzifiers, 0 for the others.
+    [[nodiscard]] virtual int resolution() const noexcept { return 0; }
+
+    /// Mamdani: the crisp value of `output` over [minimum, maximum]. NaN when the set is empty.
+    [[nodiscard]] virtual double defuzzify(const FuzzyOutput& output, double minimum,
+                                           double maximum) const noexcept = 0;
+};
+
+/// A weighted defuzzifier combines (weight, value) pairs of fired Sugeno rules.
+class WeightedDefuzzifier : public Defuzzifier {
+public:
+    [[nodiscard]] bool is_weighted() const noexcept final { return true; }
+    /// Combines sum(w * z) and sum(w) into the crisp value; NaN when nothing fired.
+    [[nodiscard]] virtual double combine(double weighted_sum, double weight_sum) const noexcept = 0;
+    /// Mamdani-style call: treats each activated term's membership(0) as its value z (exact
+    /// for Constant terms); the engine calls combine() directly instead.
+    [[nodiscard]] double defuzzify(const FuzzyOutput& output, double minimum,
+                                   double maximum) const noexcept override;
+};
+
+/// Builds a defuzzifier from its rule-file name. `resolution` is used by the integrating
+/// ones (Centroid, Bisector, *OfMaximum). Throws `fuzzy::Error` listing the known names.
+[[nodiscard]] std::shared_ptr<const Defuzzifier> make_defuzzifier(std::string_view type,
+                                                                  int resolution);
+[[nodiscard]] std::vector<std::string_view> defuzzifier_names();
+
+/// The sample count used when a rule file gives none (fuzzylite's default is 100; 1000 keeps
+/// the sampling error of a centroid below about 1e-4 of the range for typical shapes).
+inline constexpr int kDefaultResolution = 1000;
+
+}  // namespace fuzzy

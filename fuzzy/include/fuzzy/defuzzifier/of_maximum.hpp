@@ -1,0 +1,24 @@
+#pragma once
+
+#include "fuzzy/defuzzifier/integral.hpp"
+
+namespace fuzzy {
+
+/// Which point of the plateau of maximum membership a *OfMaximum defuzzifier returns.
+enum class MaximumPoint { smallest, mean, largest };
+
+/// SmallestOfMaximum, MeanOfMaximum ((smallest + largest) / 2, as fuzzylite) and
+/// LargestOfMaximum over the sampled aggregated set.
+class OfMaximum final : public IntegralDefuzzifier {
+public:
+    OfMaximum(MaximumPoint point, int resolution) noexcept
+        : IntegralDefuzzifier(resolution), point_(point) {}
+    [[nodiscard]] std::string_view type_name() const noexcept override;
+    [[nodiscard]] double defuzzify(const FuzzyOutput& output, double minimum,
+                                   double maximum) const noexcept override;
+
+private:
+    MaximumPoint point_;
+};
+
+}  // namespace fuzzy

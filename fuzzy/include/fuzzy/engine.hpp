@@ -1,0 +1,114 @@
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fuzzy/engine_definition.hpp"
+#include "fuzzy/rule.hpp"
+#include "fuzzy/variable.hpp"
+#include "fuzzy/workspace.hpp"
+
+namespace fuzzy {
+
+/// How the consequents are combined: fuzzy sets (Mamdani), crisp values (Takagi-Sugeno), or
+/// both in one engine (hybrid: some outputs of each kind).
+enum class EngineType { mamdani, takagi_sugeno, hybrid };
+
+[[nodiscard]] std::string_view to_string(EngineType type) noexcept;
+
+/// One rule that fired during an `Engine::explain()` call.
+struct FiredRule {
+    std::size_t block = 0;
+    std::size_t rule = 0;
+    std::string text;
+    double activation = 0.0;  ///< weight * antecedent degree
+    struct Contribution {
+        std::size_t output = 0;
+        std::string term;
+        /// Sugeno: the consequent's crisp value z. Mamdani: the centroid of the implied set.
+        double value = 0.0;
+        /// Sugeno: w * z / sum(w), so the shares add up to the output. Mamdani: the share of
+        /// this rule's implied set in the summed area of all implied sets of that output.
+        double share = 0.0;
+    };
+    std::vector<Contribution> contributions;
+};
+
+/// What `Engine::explain()` reports: the fired rules, in rule order, and the outputs.
+struct Explanation {
+    std::vector<double> inputs;   ///< after NaN/infinity handling and range locking
+    std::vector<FiredRule> fired;
+    std::vector<double> outputs;
+};
+
+/// A compiled, immutable fuzzy inference engine.
+///
+/// Construction validates the definition, parses the rules and compiles a fast evaluation
+/// plan; it throws `fuzzy::Error` on any inconsistency. Afterwards every member is const and
+/// the engine may be evaluated from any number of threads at once, each with its own
+/// `Workspace`. Copies share the compiled plan.
+///
+/// Non-finite and out-of-range inputs:
+/// - a NaN input makes every output take its `default_value` (NaN unless the file sets one);
+/// - +-infinity is treated as the nearest end of the input's range;
+/// - other values outside the range are clamped when the variable has `lock_range`, and
+///   otherwise fuzzified as they are (shoulder terms keep their value beyond the range);
+/// - an output for which no rule fires takes its `default_value`;
+/// - an output with `lock_range` is clamped into its range.
+class Engine {
+public:
+    explicit Engine(EngineDefinition definition);
+
+    [[nodiscard]] const std::string& name() const noexcept;
+    [[nodiscard]] const std::string& description() const noexcept;
+    [[nodiscard]] EngineType type() const noexcept;
+    [[nodiscard]] const std::vector<InputVariable>& inputs() const noexcept;
+    [[nodiscard]] const std::vector<OutputVariable>& outputs() const noexcept;
+    [[nodiscard]] const std::vector<RuleBlock>& rule_blocks() const noexcept;
+    [[nodiscard]] std::size_t rule_count() const noexcept;
+    /// The source given in the definition (a path, or "<string>").
+    [[nodiscard]] const std::string& source() const noexcept;
+
+    [[nodiscard]] std::optional<std::size_t> find_input(std::string_view name) const noexcept;
+    [[nodiscard]] std::optional<std::size_t> find_output(std::string_view name) const noexcept;
+    /// Like find_input, but throws `fuzzy::Error` naming the known inputs.
+    [[nodiscard]] std::size_t input_index(std::string_view name) const;
+    [[nodiscard]] std::size_t output_index(std::string_view name) const;
+
+    /// Scratch space for `evaluate()`; make one per thread and reuse it.
+    [[nodiscard]] Workspace make_workspace() const;
+
+    /// The fast path: no string lookups, no allocation, no exceptions.
+    /// `inputs` holds one value per input variable and `outputs` one slot per output, both in
+    /// declaration order. If a span is too short, or `workspace` was made by an engine with a
+    /// different plan, every available output slot is set to NaN.
+    void evaluate(std::span<const double> inputs, std::span<double> outputs,
+                  Workspace& workspace) const noexcept;
+
+    /// Convenience: allocates a workspace and the result.
+    [[nodiscard]] std::vector<double> evaluate(std::span<const double> inputs) const;
+
+    /// Convenience by name. Every input must be given; throws `fuzzy::Error` naming an
+    /// unknown or missing input.
+    [[nodiscard]] std::map<std::string, double, std::less<>> evaluate(
+        const std::map<std::string, double, std::less<>>& inputs) const;
+
+    /// Which rules fired, how strongly, and what each contributed to each output.
+    [[nodiscard]] Explanation explain(std::span<const double> inputs) const;
+
+    struct Plan;  ///< compiled evaluation plan (private, see src/engine/plan.hpp)
+
+private:
+    std::shared_ptr<const EngineDefinition> definition_;
+    std::shared_ptr<const std::vector<RuleBlock>> rule_blocks_;
+    std::shared_ptr<const Plan> plan_;
+    EngineType type_ = EngineType::mamdani;
+};
+
+}  // namespace fuzzy

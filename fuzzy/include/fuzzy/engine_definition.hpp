@@ -1,0 +1,36 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fuzzy/norm.hpp"
+#include "fuzzy/variable.hpp"
+
+namespace fuzzy {
+
+/// A rule block before its rules are parsed: rules are text, as in a rule file.
+struct RuleBlockDefinition {
+    std::string name;
+    std::string description;
+    TNorm conjunction = TNorm::minimum();
+    SNorm disjunction = SNorm::maximum();
+    TNorm implication = TNorm::minimum();
+    std::vector<std::string> rules;
+    /// Optional, parallel to `rules`: where each rule came from (a JSON pointer), used in error
+    /// messages. When empty, errors point at "/rule_blocks/<b>/rules/<r>".
+    std::vector<std::string> rule_locations;
+};
+
+/// Everything an engine is made of, as plain data. Build one in code, or let
+/// `load_engine()` read one from a rule file, then construct an `Engine` from it.
+struct EngineDefinition {
+    std::string name;
+    std::string description;
+    std::vector<InputVariable> inputs;
+    std::vector<OutputVariable> outputs;
+    std::vector<RuleBlockDefinition> rule_blocks;
+    /// Where the definition came from ("rules/x.json", "<string>"); prefixes error messages.
+    std::string source;
+};
+
+}  // namespace fuzzy

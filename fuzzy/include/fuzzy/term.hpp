@@ -1,0 +1,62 @@
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fuzzy {
+
+/// A membership function: maps a crisp value to a degree in [0, height].
+///
+/// Terms are immutable and shared between copies of an engine. A Takagi-Sugeno consequent
+/// (Constant, Linear) also implements `value()`, which may depend on the engine's inputs.
+class Term {
+public:
+    explicit Term(double height = 1.0) noexcept : height_(height) {}
+    Term(const Term&) = delete;
+    Term& operator=(const Term&) = delete;
+    virtual ~Term() = default;
+
+    /// The type name used in rule files ("Triangle", "Gaussian", ...).
+    [[nodiscard]] virtual std::string_view type_name() const noexcept = 0;
+    /// The membership degree of `x`, already scaled by `height()`. Never NaN for finite x.
+    [[nodiscard]] virtual double membership(double x) const noexcept = 0;
+    /// The shape parameters in file order (without the height).
+    [[nodiscard]] virtual std::vector<double> parameters() const = 0;
+    /// True for Takagi-Sugeno consequents, whose `value()` is the crisp rule output.
+    [[nodiscard]] virtual bool is_sugeno() const noexcept { return false; }
+    /// The crisp consequent value of a Sugeno term given all engine inputs (in input order).
+    /// Mamdani terms return NaN.
+    [[nodiscard]] virtual double value(std::span<const double> inputs) const noexcept;
+    /// True when the membership function is piecewise linear (exact integration is possible).
+    [[nodiscard]] virtual bool is_piecewise_linear() const noexcept { return false; }
+
+    /// The scale applied to the membership degree (1 by default, as in fuzzylite).
+    [[nodiscard]] double height() const noexcept { return height_; }
+
+private:
+    double height_;
+};
+
+/// A term as it appears in a variable: a name plus its shared, immutable shape.
+struct NamedTerm {
+    std::string name;
+    std::shared_ptr<const Term> shape;
+};
+
+/// Builds a term from its type name and parameters, as read from a rule file.
+///
+/// Throws `fuzzy::Error` (with empty source and location) when the type does not exist or the
+/// parameters do not fit it; the message lists the known types or the expected parameters.
+/// `input_count` is the number of engine inputs (a Linear term needs input_count + 1 values).
+[[nodiscard]] std::shared_ptr<const Term> make_term(std::string_view type,
+                                                    std::span<const double> parameters,
+                                                    double height = 1.0,
+                                                    std::size_t input_count = 0);
+
+/// The type names `make_term` accepts, in registry order.
+[[nodiscard]] std::vector<std::string_view> term_type_names();
+
+}  // namespace fuzzy

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <memory>
+#include <span>
+
+#include "fuzzy/term.hpp"
+
+namespace fuzzy {
+
+/// 1 on [start, end] and 0 elsewhere (start < end).
+class RectangleTerm final : public Term {
+public:
+    RectangleTerm(double start, double end, double height = 1.0) noexcept;
+
+    /// Validates the parameters (start, end) and builds the term; throws
+    /// `fuzzy::Error` saying what is wrong.
+    [[nodiscard]] static std::shared_ptr<const Term> create(std::span<const double> parameters,
+                                                            double height);
+
+    [[nodiscard]] std::string_view type_name() const noexcept override { return "Rectangle"; }
+    [[nodiscard]] double membership(double x) const noexcept override;
+    [[nodiscard]] std::vector<double> parameters() const override;
+    [[nodiscard]] bool is_piecewise_linear() const noexcept override { return true; }
+    [[nodiscard]] double start() const noexcept { return start_; }
+    [[nodiscard]] double end() const noexcept { return end_; }
+
+private:
+    double start_;  ///< left edge
+    double end_;  ///< right edge
+};
+
+}  // namespace fuzzy

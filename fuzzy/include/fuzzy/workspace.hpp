@@ -1,0 +1,34 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "fuzzy/fuzzy_output.hpp"
+
+namespace fuzzy {
+
+/// Per-thread scratch buffers for `Engine::evaluate()`, sized once for one engine so that
+/// evaluation never allocates. Obtain with `Engine::make_workspace()`; a workspace may be
+/// reused for any copy of the engine that made it, but by one thread at a time.
+class Workspace {
+public:
+    Workspace() = default;
+
+private:
+    friend class Engine;
+    friend struct Evaluation;
+    const void* plan_ = nullptr;           // the plan this workspace was sized for
+    std::vector<double> inputs_;           // inputs after non-finite handling and locking
+    std::vector<double> memberships_;      // one per input term
+    std::vector<double> stack_;            // antecedent evaluation stack
+    std::vector<double> term_degrees_;     // one per output term (max-merged Mamdani outputs)
+    std::vector<double> weighted_sums_;    // one per output (Sugeno)
+    std::vector<double> weight_sums_;      // one per output (Sugeno)
+    std::vector<ActivatedTerm> activated_; // per-output segments (Mamdani)
+    std::vector<std::size_t> activated_counts_;
+    std::vector<std::size_t> active_terms_;  // grid path: nonzero term indices per variable
+    std::vector<std::size_t> active_counts_;
+    std::vector<std::size_t> odometer_;
+};
+
+}  // namespace fuzzy

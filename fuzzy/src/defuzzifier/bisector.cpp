@@ -1,0 +1,26 @@
+#include "fuzzy/defuzzifier/bisector.hpp"
+
+#include <limits>
+
+namespace fuzzy {
+
+double Bisector::defuzzify(const FuzzyOutput& output, double minimum, double maximum) const noexcept {
+    const int n = resolution();
+    const double dx = (maximum - minimum) / n;
+    // Two passes instead of a stored array: evaluation must not allocate.
+    double area = 0.0;
+    for (int i = 0; i < n; ++i) area += output.membership(minimum + (i + 0.5) * dx);
+    if (!(area > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+    const double half = 0.5 * area;
+    double cumulative = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double y = output.membership(minimum + (i + 0.5) * dx);
+        if (y > 0.0 && cumulative + y >= half) {
+            return minimum + (i + (half - cumulative) / y) * dx;
+        }
+        cumulative += y;
+    }
+    return maximum;
+}
+
+}  // namespace fuzzy

@@ -1,0 +1,22 @@
+#include "fuzzy/defuzzifier/centroid.hpp"
+
+#include <limits>
+
+namespace fuzzy {
+
+double Centroid::defuzzify(const FuzzyOutput& output, double minimum, double maximum) const noexcept {
+    const int n = resolution();
+    const double dx = (maximum - minimum) / n;
+    double area = 0.0;
+    double moment = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double x = minimum + (i + 0.5) * dx;
+        const double y = output.membership(x);
+        area += y;
+        moment += y * x;
+    }
+    if (!(area > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+    return moment / area;
+}
+
+}  // namespace fuzzy

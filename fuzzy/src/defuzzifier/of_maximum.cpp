@@ -1,0 +1,44 @@
+#include "fuzzy/defuzzifier/of_maximum.hpp"
+
+#include <limits>
+
+namespace fuzzy {
+
+std::string_view OfMaximum::type_name() const noexcept {
+    switch (point_) {
+        case MaximumPoint::smallest: return "SmallestOfMaximum";
+        case MaximumPoint::largest: return "LargestOfMaximum";
+        case MaximumPoint::mean: break;
+    }
+    return "MeanOfMaximum";
+}
+
+double OfMaximum::defuzzify(const FuzzyOutput& output, double minimum, double maximum) const noexcept {
+    const int n = resolution();
+    const double dx = (maximum - minimum) / n;
+    // A plateau of a clipped set is flat to the last bit, but a plateau of a smooth peak is not:
+    // samples within this relative tolerance of the maximum count as on it.
+    constexpr double kRelativeTolerance = 1e-12;
+    double highest = 0.0;
+    double smallest = std::numeric_limits<double>::quiet_NaN();
+    double largest = smallest;
+    for (int i = 0; i < n; ++i) {
+        const double x = minimum + (i + 0.5) * dx;
+        const double y = output.membership(x);
+        if (!(y > 0.0)) continue;
+        if (y > highest * (1.0 + kRelativeTolerance)) {
+            highest = y;
+            smallest = largest = x;
+        } else if (y >= highest * (1.0 - kRelativeTolerance)) {
+            largest = x;
+        }
+    }
+    switch (point_) {
+        case MaximumPoint::smallest: return smallest;
+        case MaximumPoint::largest: return largest;
+        case MaximumPoint::mean: break;
+    }
+    return 0.5 * (smallest + largest);
+}
+
+}  // namespace fuzzy

@@ -1,0 +1,196 @@
+#include "engine/evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fuzzy {
+
+using Plan = Engine::Plan;
+
+bool Evaluation::fuzzify(std::span<const double> inputs) const noexcept {
+    for (std::size_t i = 0; i < plan.inputs.size(); ++i) {
+        const Plan::Input& input = plan.inputs[i];
+        double value = inputs[i];
+        if (std::isnan(value)) return false;
+        if (std::isinf(value)) {
+            value = value > 0 ? input.range.max : input.range.min;
+        } else if (input.lock_range) {
+            value = std::clamp(value, input.range.min, input.range.max);
+        }
+        workspace.inputs_[i] = value;
+        for (std::size_t t = input.term_begin; t < input.term_end; ++t) {
+            workspace.memberships_[t] = plan.input_terms[t]->membership(value);
+        }
+    }
+    return true;
+}
+
+void Evaluation::reset() const noexcept {
+    std::fill(workspace.term_degrees_.begin(), workspace.term_degrees_.end(), 0.0);
+    std::fill(workspace.weighted_sums_.begin(), workspace.weighted_sums_.end(), 0.0);
+    std::fill(workspace.weight_sums_.begin(), workspace.weight_sums_.end(), 0.0);
+    std::fill(workspace.activated_counts_.begin(), workspace.activated_counts_.end(), 0);
+}
+
+double Evaluation::antecedent(const Plan::Block& block, const Plan::CompiledRule& rule) const noexcept {
+    double* stack = workspace.stack_.data();
+    std::size_t top = 0;
+    for (std::uint32_t c = rule.code_begin; c < rule.code_end; ++c) {
+        const Plan::Instruction& instruction = plan.code[c];
+        switch (instruction.op) {
+            case Plan::Op::load: {
+                double degree = workspace.memberships_[instruction.slot];
+                for (std::uint32_t h = instruction.hedge_begin; h < instruction.hedge_end; ++h) {
+                    degree = plan.hedges[h](degree);
+                }
+                stack[top++] = degree;
+                break;
+            }
+            case Plan::Op::conjunction:
+                --top;
+                stack[top - 1] = block.conjunction(stack[top - 1], stack[top]);
+                break;
+            case Plan::Op::disjunction:
+                --top;
+                stack[top - 1] = block.disjunction(stack[top - 1], stack[top]);
+                break;
+        }
+    }
+    return stack[0];
+}
+
+double Evaluation::consequent_degree(const Plan::Consequent& consequent, double activation) const noexcept {
+    for (std::uint32_t h = consequent.hedge_begin; h < consequent.hedge_end; ++h) {
+        activation = plan.hedges[h](activation);
+    }
+    return activation;
+}
+
+double Evaluation::consequent_value(const Plan::Consequent& consequent) const noexcept {
+    return consequent.is_constant ? consequent.constant : consequent.term->value(workspace.inputs_);
+}
+
+void Evaluation::fire(const Plan::Block& block, const Plan::CompiledRule& rule,
+                      double activation) const noexcept {
+    for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
+        const Plan::Consequent& consequent = plan.consequents[c];
+        const double degree = consequent_degree(consequent, activation);
+        if (!(degree > 0.0)) continue;
+        const Plan::Output& output = plan.outputs[consequent.output];
+        if (output.weighted != nullptr) {
+            workspace.weighted_sums_[consequent.output] += degree * consequent_value(consequent);
+            workspace.weight_sums_[consequent.output] += degree;
+        } else if (output.merge_by_max) {
+            double& merged = workspace.term_degrees_[consequent.term_slot];
+            merged = std::max(merged, degree);
+        } else {
+            std::size_t& count = workspace.activated_counts_[consequent.output];
+            workspace.activated_[output.activated_begin + count++] =
+                ActivatedTerm{consequent.term, degree, block.implication};
+        }
+    }
+}
+
+void Evaluation::run_block(const Plan::Block& block) const noexcept {
+    if (!block.grid) {
+        for (std::uint32_t r = block.rule_begin; r < block.rule_end; ++r) {
+            const Plan::CompiledRule& rule = plan.rules[r];
+            const double activation = rule.weight * antecedent(block, rule);
+            if (activation > 0.0) fire(block, rule, activation);
+        }
+        return;
+    }
+    const Plan::Grid& grid = *block.grid;
+    const std::size_t dimensions = grid.variables.size();
+    const std::size_t width = plan.max_terms_per_input;
+    std::size_t* active = workspace.active_terms_.data();
+    std::size_t* counts = workspace.active_counts_.data();
+    std::size_t* odometer = workspace.odometer_.data();
+    for (std::size_t k = 0; k < dimensions; ++k) {
+        const Plan::Input& input = plan.inputs[grid.variables[k]];
+        std::size_t count = 0;
+        for (std::size_t t = input.term_begin; t < input.term_end; ++t) {
+            if (workspace.memberships_[t] > 0.0) active[k * width + count++] = t - input.term_begin;
+        }
+        if (count == 0) return;  // some input has no nonzero term: no rule of the block fires
+        counts[k] = count;
+        odometer[k] = 0;
+    }
+    for (;;) {
+        std::size_t cell = 0;
+        double degree = 1.0;
+        for (std::size_t k = 0; k < dimensions; ++k) {
+            const std::size_t term = active[k * width + odometer[k]];
+            cell += term * grid.strides[k];
+            const double membership = workspace.memberships_[plan.inputs[grid.variables[k]].term_begin + term];
+            degree = k == 0 ? membership : block.conjunction(degree, membership);
+        }
+        for (std::uint32_t i = grid.cell_begin[cell]; i < grid.cell_begin[cell + 1]; ++i) {
+            const Plan::CompiledRule& rule = plan.rules[block.rule_begin + grid.cell_rules[i]];
+            const double activation = rule.weight * degree;
+            if (activation > 0.0) fire(block, rule, activation);
+        }
+        std::size_t k = dimensions;
+        while (k-- > 0) {
+            if (++odometer[k] < counts[k]) break;
+            odometer[k] = 0;
+        }
+        if (k == static_cast<std::size_t>(-1)) return;
+    }
+}
+
+std::span<const ActivatedTerm> Evaluation::activated(std::size_t o) const noexcept {
+    const Plan::Output& output = plan.outputs[o];
+    ActivatedTerm* segment = workspace.activated_.data() + output.activated_begin;
+    if (output.merge_by_max) {
+        std::size_t count = 0;
+        for (std::size_t t = output.term_begin; t < output.term_end; ++t) {
+            const double degree = workspace.term_degrees_[t];
+            if (degree > 0.0) segment[count++] = ActivatedTerm{plan.output_terms[t], degree, output.implication};
+        }
+        workspace.activated_counts_[o] = count;
+    }
+    return {segment, workspace.activated_counts_[o]};
+}
+
+double Evaluation::defuzzify(std::size_t o) const noexcept {
+    const Plan::Output& output = plan.outputs[o];
+    double value = std::numeric_limits<double>::quiet_NaN();
+    if (output.weighted != nullptr) {
+        value = output.weighted->combine(workspace.weighted_sums_[o], workspace.weight_sums_[o]);
+    } else {
+        const std::span<const ActivatedTerm> terms = activated(o);
+        if (!terms.empty()) {
+            value = output.defuzzifier->defuzzify(FuzzyOutput{terms, output.aggregation},
+                                                  output.range.min, output.range.max);
+        }
+    }
+    if (std::isnan(value)) return output.default_value;
+    if (output.lock_range) value = std::clamp(value, output.range.min, output.range.max);
+    return value;
+}
+
+void Evaluation::write_defaults(std::span<double> outputs) const noexcept {
+    for (std::size_t o = 0; o < plan.outputs.size(); ++o) outputs[o] = plan.outputs[o].default_value;
+}
+
+void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,
+                      Workspace& workspace) const noexcept {
+    const Plan& plan = *plan_;
+    if (inputs.size() < plan.inputs.size() || outputs.size() < plan.outputs.size() ||
+        workspace.plan_ != &plan) {
+        std::fill(outputs.begin(), outputs.end(), std::numeric_limits<double>::quiet_NaN());
+        return;
+    }
+    const Evaluation evaluation{plan, workspace};
+    if (!evaluation.fuzzify(inputs)) {
+        evaluation.write_defaults(outputs);
+        return;
+    }
+    evaluation.reset();
+    for (const Plan::Block& block : plan.blocks) evaluation.run_block(block);
+    for (std::size_t o = 0; o < plan.outputs.size(); ++o) outputs[o] = evaluation.defuzzify(o);
+}
+
+}  // namespace fuzzy

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <span>
+
+#include "engine/plan.hpp"
+
+namespace fuzzy {
+
+/// The steps of one evaluation over a plan and a workspace, shared by `Engine::evaluate()`
+/// and `Engine::explain()` so both compute the same numbers. Nothing here allocates.
+struct Evaluation {
+    const Engine::Plan& plan;
+    Workspace& workspace;
+
+    /// Stores the inputs after non-finite handling and locking, and fuzzifies them.
+    /// Returns false if an input is NaN (every output then takes its default).
+    bool fuzzify(std::span<const double> inputs) const noexcept;
+    /// Clears the per-output accumulators.
+    void reset() const noexcept;
+    /// The antecedent degree of one rule (before its weight).
+    [[nodiscard]] double antecedent(const Engine::Plan::Block& block,
+                                    const Engine::Plan::CompiledRule& rule) const noexcept;
+    /// Adds the consequents of a fired rule at `activation` to the outputs.
+    void fire(const Engine::Plan::Block& block, const Engine::Plan::CompiledRule& rule,
+              double activation) const noexcept;
+    /// Runs every rule of a block (through the grid when the block has one).
+    void run_block(const Engine::Plan::Block& block) const noexcept;
+    /// The crisp value of output `o` after all blocks ran.
+    [[nodiscard]] double defuzzify(std::size_t o) const noexcept;
+    /// The activated terms of a Mamdani output (valid until the next reset).
+    [[nodiscard]] std::span<const ActivatedTerm> activated(std::size_t o) const noexcept;
+    /// Sugeno: the consequent value z of one consequent.
+    [[nodiscard]] double consequent_value(const Engine::Plan::Consequent& consequent) const noexcept;
+    /// The degree a consequent is implied at, after its hedges.
+    [[nodiscard]] double consequent_degree(const Engine::Plan::Consequent& consequent,
+                                           double activation) const noexcept;
+    /// Writes every output's default value.
+    void write_defaults(std::span<double> outputs) const noexcept;
+};
+
+}  // namespace fuzzy

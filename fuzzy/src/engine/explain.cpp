@@ -1,0 +1,96 @@
+#include <cmath>
+#include <limits>
+
+#include "engine/evaluation.hpp"
+#include "fuzzy/defuzzifier.hpp"
+
+namespace fuzzy {
+namespace {
+
+// Samples used to describe one implied set in an explanation (not on the evaluation path).
+constexpr int kExplainSamples = 1000;
+
+struct SetMoments {
+    double area = 0.0;
+    double centroid = std::numeric_limits<double>::quiet_NaN();
+};
+
+SetMoments moments(const ActivatedTerm& implied, Range range) {
+    const double dx = (range.max - range.min) / kExplainSamples;
+    SetMoments result;
+    double moment = 0.0;
+    for (int i = 0; i < kExplainSamples; ++i) {
+        const double x = range.min + (i + 0.5) * dx;
+        const double y = implied.membership(x);
+        result.area += y * dx;
+        moment += y * x * dx;
+    }
+    if (result.area > 0.0) result.centroid = moment / result.area;
+    return result;
+}
+
+}  // namespace
+
+Explanation Engine::explain(std::span<const double> inputs) const {
+    const Plan& plan = *plan_;
+    Explanation explanation;
+    explanation.outputs.assign(plan.outputs.size(), std::numeric_limits<double>::quiet_NaN());
+    if (inputs.size() < plan.inputs.size()) return explanation;
+    Workspace workspace = make_workspace();
+    const Evaluation evaluation{plan, workspace};
+    if (!evaluation.fuzzify(inputs)) {
+        explanation.inputs.assign(inputs.begin(), inputs.begin() + static_cast<std::ptrdiff_t>(plan.inputs.size()));
+        evaluation.write_defaults(explanation.outputs);
+        return explanation;
+    }
+    explanation.inputs = workspace.inputs_;
+    evaluation.reset();
+    // The flat loop, rule by rule, visits the same fired rules as the grid path.
+    std::vector<double> total_area(plan.outputs.size(), 0.0);
+    for (std::size_t b = 0; b < plan.blocks.size(); ++b) {
+        const Plan::Block& block = plan.blocks[b];
+        for (std::uint32_t r = block.rule_begin; r < block.rule_end; ++r) {
+            const Plan::CompiledRule& rule = plan.rules[r];
+            const double activation = rule.weight * evaluation.antecedent(block, rule);
+            if (!(activation > 0.0)) continue;
+            evaluation.fire(block, rule, activation);
+            FiredRule fired;
+            fired.block = b;
+            fired.rule = r - block.rule_begin;
+            fired.text = (*rule_blocks_)[b].rules[fired.rule].text;
+            fired.activation = activation;
+            for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
+                const Plan::Consequent& consequent = plan.consequents[c];
+                const Plan::Output& output = plan.outputs[consequent.output];
+                const double degree = evaluation.consequent_degree(consequent, activation);
+                FiredRule::Contribution contribution;
+                contribution.output = consequent.output;
+                contribution.term = outputs()[consequent.output].terms[consequent.term_slot - output.term_begin].name;
+                if (output.weighted != nullptr) {
+                    contribution.value = evaluation.consequent_value(consequent);
+                    contribution.share = degree * contribution.value;  // divided below
+                } else {
+                    const SetMoments m = moments(ActivatedTerm{consequent.term, degree, block.implication}, output.range);
+                    contribution.value = m.centroid;
+                    contribution.share = m.area;
+                    total_area[consequent.output] += m.area;
+                }
+                fired.contributions.push_back(std::move(contribution));
+            }
+            explanation.fired.push_back(std::move(fired));
+        }
+    }
+    for (FiredRule& fired : explanation.fired) {
+        for (FiredRule::Contribution& contribution : fired.contributions) {
+            const Plan::Output& output = plan.outputs[contribution.output];
+            const double total = output.weighted != nullptr
+                                     ? (output.weighted->type_name() == "WeightedSum" ? 1.0 : workspace.weight_sums_[contribution.output])
+                                     : total_area[contribution.output];
+            contribution.share = total > 0.0 ? contribution.share / total : 0.0;
+        }
+    }
+    for (std::size_t o = 0; o < plan.outputs.size(); ++o) explanation.outputs[o] = evaluation.defuzzify(o);
+    return explanation;
+}
+
+}  // namespace fuzzy

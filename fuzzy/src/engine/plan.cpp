@@ -1,0 +1,184 @@
+#include "engine/plan.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "fuzzy/term/constant.hpp"
+
+namespace fuzzy {
+namespace {
+
+// Dense grids beyond this many cells fall back to the flat rule loop.
+constexpr std::size_t kMaxGridCells = std::size_t{1} << 22;
+
+using Plan = Engine::Plan;
+
+std::uint32_t to_u32(std::size_t value) { return static_cast<std::uint32_t>(value); }
+
+std::pair<std::uint32_t, std::uint32_t> append_hedges(Plan& plan, const std::vector<Hedge>& hedges) {
+    const auto begin = to_u32(plan.hedges.size());
+    for (const Hedge& hedge : hedges) plan.hedges.push_back(hedge.function());
+    return {begin, to_u32(plan.hedges.size())};
+}
+
+// Emits postfix code; returns the stack depth the expression needs.
+std::size_t emit(Plan& plan, const Expression& expression) {
+    if (expression.kind == Expression::Kind::proposition) {
+        const Proposition& p = expression.proposition;
+        Plan::Instruction instruction;
+        instruction.op = Plan::Op::load;
+        instruction.slot = to_u32(plan.inputs[p.variable].term_begin + p.term);
+        std::tie(instruction.hedge_begin, instruction.hedge_end) = append_hedges(plan, p.hedges);
+        plan.code.push_back(instruction);
+        return 1;
+    }
+    const std::size_t left = emit(plan, *expression.left);
+    const std::size_t right = emit(plan, *expression.right);
+    Plan::Instruction instruction;
+    instruction.op = expression.kind == Expression::Kind::conjunction ? Plan::Op::conjunction
+                                                                      : Plan::Op::disjunction;
+    plan.code.push_back(instruction);
+    return std::max(left, right + 1);
+}
+
+// Collects the propositions of a pure conjunction without hedges; false if it is not one.
+bool plain_conjunction(const Expression& expression, std::vector<const Proposition*>& out) {
+    if (expression.kind == Expression::Kind::proposition) {
+        if (!expression.proposition.hedges.empty()) return false;
+        out.push_back(&expression.proposition);
+        return true;
+    }
+    if (expression.kind != Expression::Kind::conjunction) return false;
+    return plain_conjunction(*expression.left, out) && plain_conjunction(*expression.right, out);
+}
+
+std::optional<Plan::Grid> try_grid(const Plan& plan, const RuleBlock& block) {
+    if (block.rules.size() < 2) return std::nullopt;
+    Plan::Grid grid;
+    std::vector<std::vector<std::uint32_t>> tuples;
+    for (const Rule& rule : block.rules) {
+        std::vector<const Proposition*> propositions;
+        if (!plain_conjunction(*rule.antecedent, propositions)) return std::nullopt;
+        std::sort(propositions.begin(), propositions.end(),
+                  [](const Proposition* a, const Proposition* b) { return a->variable < b->variable; });
+        std::vector<std::uint32_t> variables;
+        std::vector<std::uint32_t> tuple;
+        for (const Proposition* p : propositions) {
+            if (!variables.empty() && variables.back() == p->variable) return std::nullopt;
+            variables.push_back(to_u32(p->variable));
+            tuple.push_back(to_u32(p->term));
+        }
+        if (tuples.empty()) {
+            grid.variables = variables;
+        } else if (variables != grid.variables) {
+            return std::nullopt;
+        }
+        tuples.push_back(std::move(tuple));
+    }
+    std::size_t cells = 1;
+    grid.strides.assign(grid.variables.size(), 0);
+    for (std::size_t k = grid.variables.size(); k-- > 0;) {
+        grid.strides[k] = to_u32(cells);
+        const Plan::Input& input = plan.inputs[grid.variables[k]];
+        cells *= input.term_end - input.term_begin;
+        if (cells > kMaxGridCells) return std::nullopt;
+    }
+    std::vector<std::uint32_t> counts(cells + 1, 0);
+    std::vector<std::size_t> cell_of(tuples.size());
+    for (std::size_t r = 0; r < tuples.size(); ++r) {
+        std::size_t cell = 0;
+        for (std::size_t k = 0; k < tuples[r].size(); ++k) cell += tuples[r][k] * grid.strides[k];
+        cell_of[r] = cell;
+        ++counts[cell + 1];
+    }
+    for (std::size_t c = 0; c < cells; ++c) counts[c + 1] += counts[c];
+    grid.cell_begin = counts;
+    grid.cell_rules.assign(tuples.size(), 0);
+    std::vector<std::uint32_t> fill(counts.begin(), counts.end() - 1);
+    for (std::size_t r = 0; r < tuples.size(); ++r) {
+        grid.cell_rules[fill[cell_of[r]]++] = to_u32(r);  // rule order kept within a cell
+    }
+    return grid;
+}
+
+}  // namespace
+
+Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBlock>& blocks) {
+    Plan plan;
+    for (const InputVariable& variable : definition.inputs) {
+        Plan::Input input;
+        input.range = variable.range;
+        input.lock_range = variable.lock_range;
+        input.term_begin = plan.input_terms.size();
+        for (const NamedTerm& term : variable.terms) plan.input_terms.push_back(term.shape.get());
+        input.term_end = plan.input_terms.size();
+        plan.max_terms_per_input = std::max(plan.max_terms_per_input, variable.terms.size());
+        plan.inputs.push_back(input);
+    }
+    for (const OutputVariable& variable : definition.outputs) {
+        Plan::Output output;
+        output.range = variable.range;
+        output.lock_range = variable.lock_range;
+        output.default_value = variable.default_value;
+        output.aggregation = variable.aggregation;
+        output.defuzzifier = variable.defuzzifier.get();
+        output.weighted = dynamic_cast<const WeightedDefuzzifier*>(variable.defuzzifier.get());
+        output.term_begin = plan.output_terms.size();
+        for (const NamedTerm& term : variable.terms) plan.output_terms.push_back(term.shape.get());
+        output.term_end = plan.output_terms.size();
+        output.merge_by_max = output.aggregation == SNorm::maximum();
+        plan.outputs.push_back(output);
+    }
+
+    // Consequent counts per output bound the activated-term segments of a workspace.
+    std::vector<std::size_t> consequents_per_output(plan.outputs.size(), 0);
+    for (const RuleBlock& block : blocks) {
+        Plan::Block compiled;
+        compiled.conjunction = block.conjunction.function();
+        compiled.disjunction = block.disjunction.function();
+        compiled.implication = block.implication.function();
+        compiled.rule_begin = to_u32(plan.rules.size());
+        for (const Rule& rule : block.rules) {
+            Plan::CompiledRule compiled_rule;
+            compiled_rule.weight = rule.weight;
+            compiled_rule.code_begin = to_u32(plan.code.size());
+            plan.max_stack = std::max(plan.max_stack, emit(plan, *rule.antecedent));
+            compiled_rule.code_end = to_u32(plan.code.size());
+            compiled_rule.consequent_begin = to_u32(plan.consequents.size());
+            for (const Proposition& p : rule.consequents) {
+                Plan::Output& output = plan.outputs[p.variable];
+                Plan::Consequent consequent;
+                consequent.output = to_u32(p.variable);
+                consequent.term_slot = to_u32(output.term_begin + p.term);
+                consequent.term = plan.output_terms[consequent.term_slot];
+                if (const auto* constant = dynamic_cast<const ConstantTerm*>(consequent.term)) {
+                    consequent.is_constant = true;
+                    consequent.constant = constant->constant();
+                }
+                std::tie(consequent.hedge_begin, consequent.hedge_end) = append_hedges(plan, p.hedges);
+                plan.consequents.push_back(consequent);
+                ++consequents_per_output[p.variable];
+                if (output.implication == nullptr) {
+                    output.implication = compiled.implication;
+                } else if (output.implication != compiled.implication) {
+                    output.merge_by_max = false;
+                }
+            }
+            compiled_rule.consequent_end = to_u32(plan.consequents.size());
+            plan.rules.push_back(compiled_rule);
+        }
+        compiled.rule_end = to_u32(plan.rules.size());
+        compiled.grid = try_grid(plan, block);
+        plan.blocks.push_back(std::move(compiled));
+    }
+    for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
+        Plan::Output& output = plan.outputs[o];
+        output.activated_begin = plan.activated_capacity;
+        // A merged output holds at most one activated term per term.
+        plan.activated_capacity += output.merge_by_max ? output.term_end - output.term_begin
+                                                       : consequents_per_output[o];
+    }
+    return plan;
+}
+
+}  // namespace fuzzy

@@ -1,0 +1,89 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "fuzzy/engine.hpp"
+
+namespace fuzzy {
+
+/// The compiled form of an engine: flat arrays indexed by position, so that evaluation does no
+/// name lookups, follows no maps and allocates nothing. Built once by the Engine constructor.
+struct Engine::Plan {
+    struct Input {
+        Range range;
+        bool lock_range = false;
+        std::size_t term_begin = 0, term_end = 0;  // into input_terms / memberships
+    };
+    struct Output {
+        Range range;
+        bool lock_range = false;
+        double default_value = 0.0;
+        SNorm aggregation = SNorm::maximum();
+        const Defuzzifier* defuzzifier = nullptr;
+        const WeightedDefuzzifier* weighted = nullptr;  // non-null for Sugeno outputs
+        std::size_t term_begin = 0, term_end = 0;       // into output_terms / term_degrees
+        // Maximum aggregation with one implication operator: rules that imply the same term
+        // can be merged by their highest degree, since every t-norm is monotone.
+        bool merge_by_max = false;
+        Norm::Function implication = nullptr;  // when merge_by_max
+        std::size_t activated_begin = 0;       // segment of Workspace::activated_
+    };
+    enum class Op : std::uint8_t { load, conjunction, disjunction };
+    struct Instruction {
+        Op op = Op::load;
+        std::uint32_t slot = 0;  // membership slot, for load
+        std::uint32_t hedge_begin = 0, hedge_end = 0;
+    };
+    struct Consequent {
+        std::uint32_t output = 0;
+        std::uint32_t term_slot = 0;  // index into output_terms
+        const Term* term = nullptr;
+        bool is_constant = false;  // Sugeno Constant: value known at compile time
+        double constant = 0.0;
+        std::uint32_t hedge_begin = 0, hedge_end = 0;
+    };
+    struct CompiledRule {
+        std::uint32_t code_begin = 0, code_end = 0;
+        std::uint32_t consequent_begin = 0, consequent_end = 0;
+        double weight = 1.0;
+    };
+    /// A block whose rules are all plain conjunctions over the same inputs, indexed by the
+    /// tuple of their terms. Only rules whose every term has a nonzero degree can fire (a
+    /// t-norm with a zero argument is zero), so evaluation visits the product of the nonzero
+    /// terms instead of every rule: at most 2^4 = 16 of the 210 MVFF cells.
+    struct Grid {
+        std::vector<std::uint32_t> variables;  // input indices, in tuple order
+        std::vector<std::uint32_t> strides;    // cell = sum(term * stride)
+        std::vector<std::uint32_t> cell_begin; // CSR offsets, size cells + 1
+        std::vector<std::uint32_t> cell_rules; // rule indices
+    };
+    struct Block {
+        Norm::Function conjunction = nullptr;
+        Norm::Function disjunction = nullptr;
+        Norm::Function implication = nullptr;
+        std::uint32_t rule_begin = 0, rule_end = 0;
+        std::optional<Grid> grid;
+    };
+
+    std::vector<Input> inputs;
+    std::vector<const Term*> input_terms;
+    std::vector<Output> outputs;
+    std::vector<const Term*> output_terms;
+    std::vector<Instruction> code;
+    std::vector<Hedge::Function> hedges;
+    std::vector<Consequent> consequents;
+    std::vector<CompiledRule> rules;
+    std::vector<Block> blocks;
+    std::size_t max_stack = 1;
+    std::size_t activated_capacity = 0;
+    std::size_t max_terms_per_input = 1;
+};
+
+/// Builds the plan; the rule blocks must already be parsed and validated.
+[[nodiscard]] Engine::Plan compile_plan(const EngineDefinition& definition,
+                                        const std::vector<RuleBlock>& blocks);
+
+}  // namespace fuzzy

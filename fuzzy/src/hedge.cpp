@@ -1,0 +1,44 @@
+#include "fuzzy/hedge.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace fuzzy {
+namespace {
+
+double hedge_not(double x) noexcept { return 1.0 - x; }
+double hedge_very(double x) noexcept { return x * x; }
+double hedge_somewhat(double x) noexcept { return std::sqrt(x); }
+double hedge_extremely(double x) noexcept {
+    return x <= 0.5 ? 2.0 * x * x : 1.0 - 2.0 * (1.0 - x) * (1.0 - x);
+}
+double hedge_seldom(double x) noexcept {
+    return x <= 0.5 ? std::sqrt(0.5 * x) : 1.0 - std::sqrt(0.5 * (1.0 - x));
+}
+
+// Adding a hedge: one function above and one line here. (fuzzylite's "any", which ignores
+// the term, needs parser support and is not offered yet.)
+constexpr std::array kHedges{
+    Hedge{"not", &hedge_not},
+    Hedge{"very", &hedge_very},
+    Hedge{"somewhat", &hedge_somewhat},
+    Hedge{"extremely", &hedge_extremely},
+    Hedge{"seldom", &hedge_seldom},
+};
+
+}  // namespace
+
+std::optional<Hedge> find_hedge(std::string_view name) noexcept {
+    for (const Hedge& hedge : kHedges) {
+        if (hedge.name() == name) return hedge;
+    }
+    return std::nullopt;
+}
+
+std::vector<std::string_view> hedge_names() {
+    std::vector<std::string_view> names;
+    for (const Hedge& hedge : kHedges) names.push_back(hedge.name());
+    return names;
+}
+
+}  // namespace fuzzy

@@ -1,0 +1,76 @@
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "fuzzy/io/json_loader.hpp"
+
+namespace fuzzy {
+namespace {
+
+nlohmann::json terms_json(const std::vector<NamedTerm>& terms) {
+    nlohmann::json array = nlohmann::json::array();
+    for (const NamedTerm& term : terms) {
+        nlohmann::json object{{"name", term.name},
+                              {"type", std::string(term.shape->type_name())},
+                              {"parameters", term.shape->parameters()}};
+        if (term.shape->height() != 1.0) object["height"] = term.shape->height();
+        array.push_back(std::move(object));
+    }
+    return array;
+}
+
+template <class Variable>
+void common_fields(nlohmann::json& object, const Variable& variable) {
+    object["name"] = variable.name;
+    if (!variable.unit.empty()) object["unit"] = variable.unit;
+    if (!variable.description.empty()) object["description"] = variable.description;
+    object["range"] = {variable.range.min, variable.range.max};
+    object["lock_range"] = variable.lock_range;
+}
+
+}  // namespace
+
+std::string to_json(const Engine& engine) {
+    nlohmann::json root;
+    root["$schema"] = "fuzzy-engine.schema.json";
+    root["name"] = engine.name();
+    if (!engine.description().empty()) root["description"] = engine.description();
+    nlohmann::json inputs = nlohmann::json::array();
+    for (const InputVariable& input : engine.inputs()) {
+        nlohmann::json object;
+        common_fields(object, input);
+        object["terms"] = terms_json(input.terms);
+        inputs.push_back(std::move(object));
+    }
+    root["inputs"] = std::move(inputs);
+    nlohmann::json outputs = nlohmann::json::array();
+    for (const OutputVariable& output : engine.outputs()) {
+        nlohmann::json object;
+        common_fields(object, output);
+        object["default"] = std::isnan(output.default_value) ? nlohmann::json(nullptr)
+                                                             : nlohmann::json(output.default_value);
+        object["aggregation"] = std::string(output.aggregation.name());
+        nlohmann::json defuzzifier{{"type", std::string(output.defuzzifier->type_name())}};
+        if (output.defuzzifier->resolution() > 0) defuzzifier["resolution"] = output.defuzzifier->resolution();
+        object["defuzzifier"] = std::move(defuzzifier);
+        object["terms"] = terms_json(output.terms);
+        outputs.push_back(std::move(object));
+    }
+    root["outputs"] = std::move(outputs);
+    nlohmann::json blocks = nlohmann::json::array();
+    for (const RuleBlock& block : engine.rule_blocks()) {
+        nlohmann::json object{{"name", block.name},
+                              {"conjunction", std::string(block.conjunction.name())},
+                              {"disjunction", std::string(block.disjunction.name())},
+                              {"implication", std::string(block.implication.name())}};
+        if (!block.description.empty()) object["description"] = block.description;
+        nlohmann::json rules = nlohmann::json::array();
+        for (const Rule& rule : block.rules) rules.push_back(to_string(rule, engine.inputs(), engine.outputs()));
+        object["rules"] = std::move(rules);
+        blocks.push_back(std::move(object));
+    }
+    root["rule_blocks"] = std::move(blocks);
+    return root.dump(2) + "\n";
+}
+
+}  // namespace fuzzy

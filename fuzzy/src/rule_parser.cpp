@@ -1,0 +1,285 @@
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "fuzzy/error.hpp"
+#include "fuzzy/rule.hpp"
+#include "fuzzy/variable.hpp"
+
+namespace fuzzy {
+namespace {
+
+struct Token {
+    std::string text;
+    std::size_t column = 0;  // 1-based
+};
+
+bool is_name_char(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-' ||
+           c == '+';
+}
+
+std::vector<Token> tokenize(const std::string& text) {
+    std::vector<Token> tokens;
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const char c = text[i];
+        if (std::isspace(static_cast<unsigned char>(c))) {
+            ++i;
+        } else if (c == '(' || c == ')') {
+            tokens.push_back({std::string(1, c), i + 1});
+            ++i;
+        } else if (is_name_char(c)) {
+            const std::size_t start = i;
+            while (i < text.size() && is_name_char(text[i])) ++i;
+            tokens.push_back({text.substr(start, i - start), start + 1});
+        } else {
+            throw Error("", "", "column " + std::to_string(i + 1) + ": unexpected character '" +
+                                    std::string(1, c) + "'");
+        }
+    }
+    return tokens;
+}
+
+template <class Variables>
+std::string known_names(const Variables& variables) {
+    std::string names;
+    for (const auto& v : variables) names += (names.empty() ? "" : ", ") + v.name;
+    return names.empty() ? "none" : names;
+}
+
+std::string known_terms(const std::vector<NamedTerm>& terms) {
+    std::string names;
+    for (const auto& t : terms) names += (names.empty() ? "" : ", ") + t.name;
+    return names.empty() ? "none" : names;
+}
+
+template <class Variables>
+std::optional<std::size_t> find_variable(const Variables& variables, const std::string& name) {
+    for (std::size_t i = 0; i < variables.size(); ++i) {
+        if (variables[i].name == name) return i;
+    }
+    return std::nullopt;
+}
+
+class Parser {
+public:
+    Parser(const std::string& text, const std::vector<InputVariable>& inputs,
+           const std::vector<OutputVariable>& outputs)
+        : text_(text), tokens_(tokenize(text)), inputs_(inputs), outputs_(outputs) {}
+
+    Rule parse() {
+        Rule rule;
+        rule.text = text_;
+        expect("if", "a rule starts with 'if'");
+        rule.antecedent = parse_disjunction();
+        expect("then", "'and', 'or' or 'then' after a proposition");
+        do {
+            rule.consequents.push_back(parse_consequent());
+        } while (accept("and"));
+        if (accept("with")) rule.weight = parse_weight();
+        if (!at_end()) fail(peek(), "end of rule, 'and' or 'with'");
+        return rule;
+    }
+
+private:
+    std::unique_ptr<Expression> parse_disjunction() {
+        auto left = parse_conjunction();
+        while (accept("or")) {
+            auto node = std::make_unique<Expression>();
+            node->kind = Expression::Kind::disjunction;
+            node->left = std::move(left);
+            node->right = parse_conjunction();
+            left = std::move(node);
+        }
+        return left;
+    }
+
+    std::unique_ptr<Expression> parse_conjunction() {
+        auto left = parse_primary();
+        while (accept("and")) {
+            auto node = std::make_unique<Expression>();
+            node->kind = Expression::Kind::conjunction;
+            node->left = std::move(left);
+            node->right = parse_primary();
+            left = std::move(node);
+        }
+        return left;
+    }
+
+    std::unique_ptr<Expression> parse_primary() {
+        if (accept("(")) {
+            auto inner = parse_disjunction();
+            expect(")", "')'");
+            return inner;
+        }
+        const Token& name = next("an input variable or '('");
+        const auto variable = find_variable(inputs_, name.text);
+        if (!variable) {
+            if (find_variable(outputs_, name.text)) {
+                fail(name, "an input variable ('" + name.text +
+                               "' is an output; antecedents test inputs only; inputs: " +
+                               known_names(inputs_) + ")");
+            }
+            fail(name, "an input variable (known inputs: " + known_names(inputs_) + ")");
+        }
+        auto node = std::make_unique<Expression>();
+        node->proposition = parse_is_term(*variable, inputs_[*variable].terms, "input",
+                                          inputs_[*variable].name);
+        return node;
+    }
+
+    Proposition parse_consequent() {
+        const Token& name = next("an output variable");
+        const auto variable = find_variable(outputs_, name.text);
+        if (!variable) {
+            if (find_variable(inputs_, name.text)) {
+                fail(name, "an output variable ('" + name.text +
+                               "' is an input; consequents set outputs only; outputs: " +
+                               known_names(outputs_) + ")");
+            }
+            fail(name, "an output variable (known outputs: " + known_names(outputs_) + ")");
+        }
+        return parse_is_term(*variable, outputs_[*variable].terms, "output",
+                             outputs_[*variable].name);
+    }
+
+    Proposition parse_is_term(std::size_t variable, const std::vector<NamedTerm>& terms,
+                              const char* kind, const std::string& variable_name) {
+        expect("is", "'is' after the variable name");
+        Proposition proposition;
+        proposition.variable = variable;
+        std::vector<Hedge> hedges;
+        while (!at_end()) {
+            const auto hedge = find_hedge(peek().text);
+            if (!hedge) break;
+            hedges.push_back(*hedge);
+            ++position_;
+        }
+        const Token& term = next(std::string("a term of ") + kind + " '" + variable_name + "'");
+        bool found = false;
+        for (std::size_t i = 0; i < terms.size(); ++i) {
+            if (terms[i].name == term.text) {
+                proposition.term = i;
+                found = true;
+                break;
+            }
+        }
+        if (!found) {
+            // "x is vry Near": a misspelt hedge before a real term reads better as such.
+            const bool term_follows = !at_end() && std::any_of(terms.begin(), terms.end(), [&](const NamedTerm& t) {
+                return t.name == peek().text;
+            });
+            if (term_follows) {
+                std::string hedges_known;
+                for (std::string_view h : hedge_names()) hedges_known += (hedges_known.empty() ? "" : ", ") + std::string(h);
+                fail(term, "a hedge (known hedges: " + hedges_known + ")");
+            }
+            fail(term, std::string("a term of ") + kind + " '" + variable_name +
+                           "' (known: " + known_terms(terms) + ")");
+        }
+        // Written outermost first ("not very T"); stored in the order they apply.
+        proposition.hedges.assign(hedges.rbegin(), hedges.rend());
+        return proposition;
+    }
+
+    double parse_weight() {
+        const Token& token = next("a weight in [0, 1] after 'with'");
+        double weight = 0.0;
+        const char* begin = token.text.data();
+        const char* end = begin + token.text.size();
+        const auto [ptr, ec] = std::from_chars(begin, end, weight);
+        if (ec != std::errc() || ptr != end || !std::isfinite(weight) || weight < 0.0 ||
+            weight > 1.0) {
+            fail(token, "a weight in [0, 1] after 'with'");
+        }
+        return weight;
+    }
+
+    bool at_end() const { return position_ >= tokens_.size(); }
+    const Token& peek() const { return tokens_[position_]; }
+
+    const Token& next(const std::string& expected) {
+        if (at_end()) fail_at_end(expected);
+        return tokens_[position_++];
+    }
+
+    bool accept(const char* word) {
+        if (!at_end() && tokens_[position_].text == word) {
+            ++position_;
+            return true;
+        }
+        return false;
+    }
+
+    void expect(const char* word, const std::string& expected) {
+        if (at_end()) fail_at_end(expected);
+        if (tokens_[position_].text != word) fail(tokens_[position_], expected);
+        ++position_;
+    }
+
+    [[noreturn]] void fail(const Token& token, const std::string& expected) const {
+        throw Error("", "", "column " + std::to_string(token.column) + ": expected " + expected +
+                                ", found '" + token.text + "'");
+    }
+
+    [[noreturn]] void fail_at_end(const std::string& expected) const {
+        throw Error("", "", "column " + std::to_string(text_.size() + 1) + ": expected " +
+                                expected + ", found the end of the rule");
+    }
+
+    const std::string& text_;
+    std::vector<Token> tokens_;
+    std::size_t position_ = 0;
+    const std::vector<InputVariable>& inputs_;
+    const std::vector<OutputVariable>& outputs_;
+};
+
+template <class Variables>
+std::string proposition_text(const Proposition& p, const Variables& variables) {
+    std::string text = variables[p.variable].name + " is ";
+    for (auto it = p.hedges.rbegin(); it != p.hedges.rend(); ++it) {
+        text += std::string(it->name()) + " ";
+    }
+    return text + variables[p.variable].terms[p.term].name;
+}
+
+}  // namespace
+
+Rule parse_rule(const std::string& text, const std::vector<InputVariable>& inputs,
+                const std::vector<OutputVariable>& outputs) {
+    return Parser(text, inputs, outputs).parse();
+}
+
+std::string to_string(const Expression& expression, const std::vector<InputVariable>& inputs) {
+    if (expression.kind == Expression::Kind::proposition) {
+        return proposition_text(expression.proposition, inputs);
+    }
+    const auto child = [&](const Expression& sub) {
+        const std::string text = to_string(sub, inputs);
+        const bool mixed = sub.kind != Expression::Kind::proposition && sub.kind != expression.kind;
+        return mixed ? "(" + text + ")" : text;
+    };
+    const char* op = expression.kind == Expression::Kind::conjunction ? " and " : " or ";
+    return child(*expression.left) + op + child(*expression.right);
+}
+
+std::string to_string(const Rule& rule, const std::vector<InputVariable>& inputs,
+                      const std::vector<OutputVariable>& outputs) {
+    std::string text = "if " + to_string(*rule.antecedent, inputs) + " then ";
+    for (std::size_t i = 0; i < rule.consequents.size(); ++i) {
+        if (i > 0) text += " and ";
+        text += proposition_text(rule.consequents[i], outputs);
+    }
+    if (rule.weight != 1.0) {
+        char buffer[32];
+        const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, rule.weight);
+        text += " with " + std::string(buffer, ec == std::errc() ? ptr : buffer);
+    }
+    return text;
+}
+
+}  // namespace fuzzy

@@ -1,0 +1,29 @@
+#include "fuzzy/term/ramp.hpp"
+
+#include "term/parameter_check.hpp"
+
+namespace fuzzy {
+
+RampTerm::RampTerm(double start, double end, double height) noexcept
+    : Term(height), start_(start), end_(end) {}
+
+std::shared_ptr<const Term> RampTerm::create(std::span<const double> p, double height) {
+    detail::expect_parameters("Ramp", p, 2, "start end");
+    if (p[0] == p[1]) detail::parameter_error("Ramp has zero width (start == end)");
+    return std::make_shared<RampTerm>(p[0], p[1], height);
+}
+
+double RampTerm::membership(double x) const noexcept {
+    if (start_ < end_) {
+        if (x <= start_) return 0.0;
+        if (x >= end_) return height();
+        return height() * (x - start_) / (end_ - start_);
+    }
+    if (x >= start_) return 0.0;
+    if (x <= end_) return height();
+    return height() * (start_ - x) / (start_ - end_);
+}
+
+std::vector<double> RampTerm::parameters() const { return {start_, end_}; }
+
+}  // namespace fuzzy

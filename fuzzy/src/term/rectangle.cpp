@@ -1,0 +1,22 @@
+#include "fuzzy/term/rectangle.hpp"
+
+#include "term/parameter_check.hpp"
+
+namespace fuzzy {
+
+RectangleTerm::RectangleTerm(double start, double end, double height) noexcept
+    : Term(height), start_(start), end_(end) {}
+
+std::shared_ptr<const Term> RectangleTerm::create(std::span<const double> p, double height) {
+    detail::expect_parameters("Rectangle", p, 2, "start end");
+    if (!(p[0] < p[1])) detail::parameter_error("Rectangle needs start < end");
+    return std::make_shared<RectangleTerm>(p[0], p[1], height);
+}
+
+double RectangleTerm::membership(double x) const noexcept {
+    return (x >= start_ && x <= end_) ? height() : 0.0;
+}
+
+std::vector<double> RectangleTerm::parameters() const { return {start_, end_}; }
+
+}  // namespace fuzzy

@@ -1,0 +1,21 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(fuzzy_test_main STATIC test_main.cpp)
+target_link_libraries(fuzzy_test_main PUBLIC Catch2::Catch2)
+
+file(GLOB FUZZY_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
+add_executable(fuzzy_tests ${FUZZY_TEST_SOURCES})
+target_link_libraries(fuzzy_tests PRIVATE fuzzy::fuzzy fuzzy_test_main)
+target_compile_definitions(fuzzy_tests PRIVATE
+  FUZZY_RULES_DIR="${FUZZY_SOURCE_RULES_DIR}"
+  FUZZY_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+fuzzy_set_warnings(fuzzy_tests)
+catch_discover_tests(fuzzy_tests)
+
+# Further test groups own a folder each.
+foreach(group IN ITEMS cli marine consumer)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${group}/CMakeLists.txt")
+    add_subdirectory(${group})
+  endif()
+endforeach()
