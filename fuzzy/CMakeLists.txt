@@ -47,5 +47,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzzyConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/fuzzyConfigVersion.cmake
         DESTINATION ${FUZZY_CMAKE_DIR})
 
+# A relocatable .pc: the prefix is found from the file's own location, so an install moved or
+# made with `cmake --install --prefix` elsewhere still works.
+file(RELATIVE_PATH FUZZY_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
 configure_file(cmake/fuzzy.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fuzzy.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzzy.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
