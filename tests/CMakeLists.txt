@@ -14,7 +14,10 @@ fuzzy_set_warnings(fuzzy_tests)
 catch_discover_tests(fuzzy_tests)
 
 # Further test groups own a folder each.
-foreach(group IN ITEMS cli marine consumer)
+foreach(group IN ITEMS cli marine consumer schema)
+  if(group STREQUAL "marine" AND NOT TARGET fuzzy::marine)
+    continue()  # FUZZY_BUILD_MARINE is OFF
+  endif()
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${group}/CMakeLists.txt")
     add_subdirectory(${group})
   endif()

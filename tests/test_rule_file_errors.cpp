@@ -61,6 +61,18 @@ TEST_CASE("A missing file is reported by name", "[errors][io]") {
     CHECK_THROWS_WITH(fuzzy::load_engine("/nonexistent/rules.json"), "/nonexistent/rules.json: cannot open file");
 }
 
+TEST_CASE("Numbers no double can hold are an error, not a crash", "[errors][syntax]") {
+    const Failure f = load_failure(R"({"inputs": [{"name": "x", "range": [0, 1e400]}]})");
+    CHECK_THAT(f.detail, Contains("invalid JSON"));
+    CHECK_THAT(f.detail, Contains("1e400"));
+}
+
+TEST_CASE("A height outside [0, 1] points at the height", "[errors][terms]") {
+    const Failure f = load_failure(engine(R"([{"name": "low", "type": "Triangle", "parameters": [0, 1, 2], "height": 2}])"));
+    CHECK(f.location == "/inputs/0/terms/0/height");
+    CHECK(f.detail == "term height must lie in [0, 1]");
+}
+
 TEST_CASE("Wrong types and unknown or missing keys", "[errors][schema]") {
     Failure f = load_failure(R"({"inputs": {}, "outputs": [], "rule_blocks": []})");
     CHECK(f.location == "/inputs");
@@ -96,7 +108,7 @@ TEST_CASE("Unknown hedge, bad syntax and bad weight in a rule", "[errors][rules]
     CHECK_THAT(load_failure(with_rules(R"(["if x is vry low then y is a"])")).detail,
                Contains("column 9: expected a hedge (known hedges: not, very, somewhat"));
     CHECK_THAT(load_failure(with_rules(R"(["x is low then y is a"])")).detail,
-               Contains("column 1: expected a rule starts with 'if', found 'x'"));
+               Contains("column 1: expected 'if' at the start of the rule, found 'x'"));
     CHECK_THAT(load_failure(with_rules(R"(["if (x is low then y is a"])")).detail, Contains("expected ')'"));
     CHECK_THAT(load_failure(with_rules(R"(["if x is low then y is a with 2"])")).detail,
                Contains("expected a weight in [0, 1] after 'with', found '2'"));
@@ -183,6 +195,13 @@ TEST_CASE("Compact tables: layout, numbering and size checks", "[errors][table]"
     CHECK(engine.rule_blocks()[0].rules[1].text == "if a is lo and b is mid then y is c_2");
     CHECK(engine.rule_blocks()[0].rules[4].text == "if a is hi and b is hi then y is c_6");
     CHECK(engine.evaluate(std::vector<double>{1.0, 0.0})[0] == Approx(4.0));
+    // A synthesized constant name never takes over a term the file declares.
+    std::string clash = table_engine(R"({"rows": ["a"], "columns": ["b"], "output": "y", "cells": [[1, 2, 3], [4, 5, 6]]})");
+    const std::string empty_terms = R"("terms": []})";
+    clash.replace(clash.find(empty_terms), empty_terms.size(), R"("terms": [{"name": "c_2", "type": "Linear", "parameters": [0, 0, 7]}]})");
+    const fuzzy::Engine renamed = fuzzy::load_engine_from_string(clash);
+    CHECK(renamed.rule_blocks()[0].rules[1].text == "if a is lo and b is mid then y is c_2_");
+    CHECK(renamed.evaluate(std::vector<double>{0.0, 0.5})[0] == Approx(2.0));
 
     Failure f = load_failure(table_engine(R"({"rows": ["a"], "columns": ["b"], "output": "y", "cells": [[1, 2, 3]]})"));
     CHECK(f.location == "/rule_blocks/0/table/cells");

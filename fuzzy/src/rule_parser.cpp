@@ -74,7 +74,7 @@ public:
     Rule parse() {
         Rule rule;
         rule.text = text_;
-        expect("if", "a rule starts with 'if'");
+        expect("if", "'if' at the start of the rule");
         rule.antecedent = parse_disjunction();
         expect("then", "'and', 'or' or 'then' after a proposition");
         do {

@@ -46,7 +46,12 @@ std::vector<NamedTerm> read_terms(const JsonNode& node, std::size_t input_count)
         std::vector<double> values;
         const std::size_t n = parameters.array_size();
         for (std::size_t p = 0; p < n; ++p) values.push_back(parameters.at(p).as_number());
-        const double height = term.has("height") ? term.at("height").as_number() : 1.0;
+        double height = 1.0;
+        if (term.has("height")) {
+            const JsonNode height_node = term.at("height");
+            height = height_node.as_number();
+            if (!(height >= 0.0 && height <= 1.0)) height_node.fail("term height must lie in [0, 1]");
+        }
         const std::string type_name = type.as_string();
         // Unknown types point at "type", bad parameters at "parameters".
         const auto known_types = term_type_names();
@@ -233,6 +238,8 @@ void read_table(const JsonNode& node, EngineDefinition& definition, RuleBlockDef
                 }
                 if (term.empty()) {
                     term = constant_term_name(value);
+                    // Never collide with a term the file declares itself.
+                    while (output->find_term(term)) term += "_";
                     output->terms.push_back({term, std::make_shared<ConstantTerm>(value)});
                 }
             } else if (cell.value().is_string()) {
@@ -330,7 +337,9 @@ Engine load_engine_from_string(std::string_view json, std::string_view source_na
         const std::string_view actual = to_string(engine.type());
         std::string normalized;
         for (char c : actual) normalized += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        if (declared != normalized) {
+        std::string declared_lower;
+        for (char c : declared) declared_lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (declared_lower != normalized) {
             type.fail("declared type '" + declared + "' but the outputs make a " + std::string(actual) +
                       " engine (expected one of: mamdani, takagi-sugeno, hybrid)");
         }

@@ -66,6 +66,11 @@ nlohmann::json parse_json(std::string_view text, const std::string& source) {
         if (const auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
         const std::size_t offset = error.byte > 0 ? error.byte - 1 : 0;
         throw Error(source, line_column(text, offset), "invalid JSON: " + what);
+    } catch (const nlohmann::json::exception& error) {
+        // e.g. out_of_range.406 for a number like 1e400 that no double can hold
+        std::string what = error.what();
+        if (const auto bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
+        throw Error(source, "", "invalid JSON: " + what);
     }
 }
 
