@@ -88,5 +88,5 @@ TEST_CASE("Weighted defuzzifiers", "[defuzzifier][weighted]") {
     CHECK(std::isnan(average.combine(0.0, 0.0)));
     CHECK_THROWS_WITH(fuzzy::make_defuzzifier("Centroyd", 100),
                       Catch::Matchers::Contains("unknown defuzzifier 'Centroyd' (known: Centroid"));
-    CHECK_THROWS_WITH(fuzzy::make_defuzzifier("Centroid", 0), Catch::Matchers::Contains("resolution"));
+    CHECK_THROWS_WITH(fuzzy::make_defuzzifier("Centroid", -1), Catch::Matchers::Contains("resolution"));
 }

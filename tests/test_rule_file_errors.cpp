@@ -30,10 +30,12 @@ std::string engine(const std::string& input_terms = R"([{"name": "low", "type": 
                    const std::string& rules = R"(["if x is low then y is a"])",
                    const std::string& input_range = "[0, 2]",
                    const std::string& output_extra = "") {
-    return R"({"name": "e", "inputs": [{"name": "x", "range": )" + input_range + R"(, "terms": )" + input_terms +
-           R"(}], "outputs": [{"name": "y", "range": [0, 1], "defuzzifier": "Centroid")" + output_extra +
-           R"(, "terms": [{"name": "a", "type": "Triangle", "parameters": [0, 0.5, 1]}]}], "rule_blocks": [{"rules": )" +
-           rules + "}]}";
+    // append() rather than operator+: GCC 12 warns falsely (-Wrestrict) on literal + temporary.
+    std::string json = R"({"name": "e", "inputs": [{"name": "x", "range": )";
+    json.append(input_range).append(R"(, "terms": )").append(input_terms);
+    json.append(R"(}], "outputs": [{"name": "y", "range": [0, 1], "defuzzifier": "Centroid")").append(output_extra);
+    json.append(R"(, "terms": [{"name": "a", "type": "Triangle", "parameters": [0, 0.5, 1]}]}], "rule_blocks": [{"rules": )");
+    return json.append(rules).append("}]}");
 }
 
 std::string with_rules(const std::string& rules) {
@@ -180,11 +182,12 @@ TEST_CASE("A declared type that does not match the outputs", "[errors][types]") 
 
 namespace {
 std::string table_engine(const std::string& table) {
-    return R"({"inputs": [
+    std::string json = R"({"inputs": [
         {"name": "a", "range": [0, 1], "terms": [{"name": "lo", "type": "Ramp", "parameters": [1, 0]}, {"name": "hi", "type": "Ramp", "parameters": [0, 1]}]},
         {"name": "b", "range": [0, 1], "terms": [{"name": "lo", "type": "Ramp", "parameters": [1, 0]}, {"name": "mid", "type": "Triangle", "parameters": [0, 0.5, 1]}, {"name": "hi", "type": "Ramp", "parameters": [0, 1]}]}],
       "outputs": [{"name": "y", "range": [-10, 10], "defuzzifier": "WeightedAverage", "terms": []}],
-      "rule_blocks": [{"table": )" + table + "}]}";
+      "rule_blocks": [{"table": )";
+    return json.append(table).append("}]}");
 }
 }  // namespace
 

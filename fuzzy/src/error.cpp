@@ -5,10 +5,10 @@ namespace {
 
 std::string join(const std::string& source, const std::string& location, const std::string& detail) {
     std::string text;
-    if (!source.empty()) text += source + ":";
-    if (!location.empty()) text += location + ":";
-    if (!text.empty()) text += " ";
-    return text + detail;
+    if (!source.empty()) text.append(source).append(":");
+    if (!location.empty()) text.append(location).append(":");
+    if (!text.empty()) text.append(" ");
+    return text.append(detail);
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ public:
     [[nodiscard]] virtual std::string_view type_name() const noexcept = 0;
     /// True for WeightedAverage / WeightedSum, which combine Sugeno consequent values.
     [[nodiscard]] virtual bool is_weighted() const noexcept { return false; }
-    /// Number of samples for integrating defuzzifiers, 0 for the others.
+    /// Number of samples for integrating defuzzifiers; 0 for exact integration and for the
+    /// weighted (Sugeno) ones.
     [[nodiscard]] virtual int resolution() const noexcept { return 0; }
 
     /// Mamdani: the crisp value of `output` over [minimum, maximum]. NaN when the set is empty.
@@ -43,13 +44,14 @@ public:
 };
 
 /// Builds a defuzzifier from its rule-file name. `resolution` is used by the integrating
-/// ones (Centroid, Bisector, *OfMaximum). Throws `fuzzy::Error` listing the known names.
+/// ones (Centroid, Bisector, *OfMaximum); 0 asks for exact integration where possible (see
+/// IntegralDefuzzifier). Throws `fuzzy::Error` listing the known names.
 [[nodiscard]] std::shared_ptr<const Defuzzifier> make_defuzzifier(std::string_view type,
                                                                   int resolution);
 [[nodiscard]] std::vector<std::string_view> defuzzifier_names();
 
-/// The sample count used when a rule file gives none (fuzzylite's default is 100; 1000 keeps
-/// the sampling error of a centroid below about 1e-4 of the range for typical shapes).
+/// The sample count used when sampling is needed and none is given (fuzzylite's default is
+/// 100; 1000 keeps the sampling error of a centroid near 1e-6 of the range for typical shapes).
 inline constexpr int kDefaultResolution = 1000;
 
 }  // namespace fuzzy

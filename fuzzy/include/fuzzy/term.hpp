@@ -8,6 +8,12 @@
 
 namespace fuzzy {
 
+/// A corner of a piecewise-linear membership function.
+struct Vertex {
+    double x = 0.0;
+    double y = 0.0;
+};
+
 /// A membership function: maps a crisp value to a degree in [0, height].
 ///
 /// Terms are immutable and shared between copies of an engine. A Takagi-Sugeno consequent
@@ -30,8 +36,12 @@ public:
     /// The crisp consequent value of a Sugeno term given all engine inputs (in input order).
     /// Mamdani terms return NaN.
     [[nodiscard]] virtual double value(std::span<const double> inputs) const noexcept;
+    /// For a piecewise-linear term, its vertices (x ascending, y already scaled by height; two
+    /// vertices may share x where the function jumps). The function is linear between
+    /// consecutive vertices and constant beyond the first and the last. Empty for other terms.
+    [[nodiscard]] virtual std::span<const Vertex> vertices() const noexcept { return {}; }
     /// True when the membership function is piecewise linear (exact integration is possible).
-    [[nodiscard]] virtual bool is_piecewise_linear() const noexcept { return false; }
+    [[nodiscard]] bool is_piecewise_linear() const noexcept { return !vertices().empty(); }
 
     /// The scale applied to the membership degree (1 by default, as in fuzzylite).
     [[nodiscard]] double height() const noexcept { return height_; }

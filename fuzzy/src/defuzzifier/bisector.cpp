@@ -2,10 +2,14 @@
 
 #include <limits>
 
+#include "defuzzifier/piecewise_linear.hpp"
+
 namespace fuzzy {
 
 double Bisector::defuzzify(const FuzzyOutput& output, double minimum, double maximum) const noexcept {
-    const int n = resolution();
+    double x = 0.0;
+    if (exact() && detail::exact_bisector(output, minimum, maximum, x)) return x;
+    const int n = samples();
     const double dx = (maximum - minimum) / n;
     // Two passes instead of a stored array: evaluation must not allocate.
     double area = 0.0;

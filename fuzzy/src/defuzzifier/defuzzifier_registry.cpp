@@ -32,8 +32,8 @@ constexpr std::array kDefuzzifiers{
 }  // namespace
 
 std::shared_ptr<const Defuzzifier> make_defuzzifier(std::string_view type, int resolution) {
-    if (resolution < 1 || resolution > 10'000'000) {
-        throw Error("", "", "defuzzifier resolution must be an integer in [1, 10000000], got " +
+    if (resolution < 0 || resolution > 10'000'000) {
+        throw Error("", "", "defuzzifier resolution must be an integer in [0, 10000000] (0: exact), got " +
                                 std::to_string(resolution));
     }
     for (const DefuzzifierType& entry : kDefuzzifiers) {

@@ -14,7 +14,7 @@ std::string_view OfMaximum::type_name() const noexcept {
 }
 
 double OfMaximum::defuzzify(const FuzzyOutput& output, double minimum, double maximum) const noexcept {
-    const int n = resolution();
+    const int n = samples();
     const double dx = (maximum - minimum) / n;
     // A plateau of a clipped set is flat to the last bit, but a plateau of a smooth peak is not:
     // samples within this relative tolerance of the maximum count as on it.

@@ -92,44 +92,71 @@ void Evaluation::fire(const Plan::Block& block, const Plan::CompiledRule& rule,
     }
 }
 
-void Evaluation::run_block(const Plan::Block& block) const noexcept {
-    if (!block.grid) {
-        for (std::uint32_t r = block.rule_begin; r < block.rule_end; ++r) {
-            const Plan::CompiledRule& rule = plan.rules[r];
-            const double activation = rule.weight * antecedent(block, rule);
-            if (activation > 0.0) fire(block, rule, activation);
-        }
-        return;
+namespace {
+
+struct MinimumOp {
+    double operator()(double a, double b) const noexcept { return a < b ? a : b; }
+};
+struct ProductOp {
+    double operator()(double a, double b) const noexcept { return a * b; }
+};
+struct AnyTNorm {
+    Norm::Function function;
+    double operator()(double a, double b) const noexcept { return function(a, b); }
+};
+
+}  // namespace
+
+void Evaluation::fire_fast(const Plan::Block& block, const Plan::CompiledRule& rule,
+                           double activation) const noexcept {
+    if (rule.simple_output >= 0) {
+        workspace.weighted_sums_[static_cast<std::size_t>(rule.simple_output)] += activation * rule.simple_value;
+        workspace.weight_sums_[static_cast<std::size_t>(rule.simple_output)] += activation;
+    } else {
+        fire(block, rule, activation);
     }
+}
+
+template <class Conjunction>
+void Evaluation::run_grid(const Plan::Block& block, Conjunction conjunction) const noexcept {
     const Plan::Grid& grid = *block.grid;
     const std::size_t dimensions = grid.variables.size();
     const std::size_t width = plan.max_terms_per_input;
-    std::size_t* active = workspace.active_terms_.data();
+    std::size_t* offsets = workspace.active_offsets_.data();
+    double* degrees = workspace.active_degrees_.data();
     std::size_t* counts = workspace.active_counts_.data();
     std::size_t* odometer = workspace.odometer_.data();
+    double* prefix_degree = workspace.prefix_degrees_.data();
+    std::size_t* prefix_cell = workspace.prefix_cells_.data();
     for (std::size_t k = 0; k < dimensions; ++k) {
         const Plan::Input& input = plan.inputs[grid.variables[k]];
         std::size_t count = 0;
         for (std::size_t t = input.term_begin; t < input.term_end; ++t) {
-            if (workspace.memberships_[t] > 0.0) active[k * width + count++] = t - input.term_begin;
+            const double membership = workspace.memberships_[t];
+            if (membership > 0.0) {
+                offsets[k * width + count] = (t - input.term_begin) * grid.strides[k];
+                degrees[k * width + count] = membership;
+                ++count;
+            }
         }
         if (count == 0) return;  // some input has no nonzero term: no rule of the block fires
         counts[k] = count;
         odometer[k] = 0;
     }
+    // prefix_*[k + 1] combine digits 0..k; after a digit changes only the suffix is redone.
+    std::size_t changed = 0;
     for (;;) {
-        std::size_t cell = 0;
-        double degree = 1.0;
-        for (std::size_t k = 0; k < dimensions; ++k) {
-            const std::size_t term = active[k * width + odometer[k]];
-            cell += term * grid.strides[k];
-            const double membership = workspace.memberships_[plan.inputs[grid.variables[k]].term_begin + term];
-            degree = k == 0 ? membership : block.conjunction(degree, membership);
+        for (std::size_t k = changed; k < dimensions; ++k) {
+            const std::size_t j = k * width + odometer[k];
+            prefix_cell[k + 1] = prefix_cell[k] + offsets[j];
+            prefix_degree[k + 1] = k == 0 ? degrees[j] : conjunction(prefix_degree[k], degrees[j]);
         }
+        const std::size_t cell = prefix_cell[dimensions];
+        const double degree = prefix_degree[dimensions];
         for (std::uint32_t i = grid.cell_begin[cell]; i < grid.cell_begin[cell + 1]; ++i) {
             const Plan::CompiledRule& rule = plan.rules[block.rule_begin + grid.cell_rules[i]];
             const double activation = rule.weight * degree;
-            if (activation > 0.0) fire(block, rule, activation);
+            if (activation > 0.0) fire_fast(block, rule, activation);
         }
         std::size_t k = dimensions;
         while (k-- > 0) {
@@ -137,6 +164,28 @@ void Evaluation::run_block(const Plan::Block& block) const noexcept {
             odometer[k] = 0;
         }
         if (k == static_cast<std::size_t>(-1)) return;
+        changed = k;
+    }
+}
+
+void Evaluation::run_block(const Plan::Block& block) const noexcept {
+    if (!block.grid) {
+        for (std::uint32_t r = block.rule_begin; r < block.rule_end; ++r) {
+            const Plan::CompiledRule& rule = plan.rules[r];
+            const double activation = rule.weight * antecedent(block, rule);
+            if (activation > 0.0) fire_fast(block, rule, activation);
+        }
+        return;
+    }
+    workspace.prefix_cells_[0] = 0;
+    workspace.prefix_degrees_[0] = 1.0;
+    // The two common t-norms inline; any other goes through its function pointer.
+    if (block.conjunction == TNorm::minimum().function()) {
+        run_grid(block, MinimumOp{});
+    } else if (block.conjunction == TNorm::algebraic_product().function()) {
+        run_grid(block, ProductOp{});
+    } else {
+        run_grid(block, AnyTNorm{block.conjunction});
     }
 }
 

@@ -23,6 +23,12 @@ struct Evaluation {
     /// Adds the consequents of a fired rule at `activation` to the outputs.
     void fire(const Engine::Plan::Block& block, const Engine::Plan::CompiledRule& rule,
               double activation) const noexcept;
+    /// fire(), with the common one-Constant Sugeno consequent done inline.
+    void fire_fast(const Engine::Plan::Block& block, const Engine::Plan::CompiledRule& rule,
+                   double activation) const noexcept;
+    /// The grid path of run_block() for one conjunction operator.
+    template <class Conjunction>
+    void run_grid(const Engine::Plan::Block& block, Conjunction conjunction) const noexcept;
     /// Runs every rule of a block (through the grid when the block has one).
     void run_block(const Engine::Plan::Block& block) const noexcept;
     /// The crisp value of output `o` after all blocks ran.

@@ -165,6 +165,14 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
                 }
             }
             compiled_rule.consequent_end = to_u32(plan.consequents.size());
+            if (compiled_rule.consequent_end - compiled_rule.consequent_begin == 1) {
+                const Plan::Consequent& only = plan.consequents[compiled_rule.consequent_begin];
+                if (plan.outputs[only.output].weighted != nullptr && only.is_constant &&
+                    only.hedge_begin == only.hedge_end) {
+                    compiled_rule.simple_output = static_cast<std::int32_t>(only.output);
+                    compiled_rule.simple_value = only.constant;
+                }
+            }
             plan.rules.push_back(compiled_rule);
         }
         compiled.rule_end = to_u32(plan.rules.size());

@@ -49,6 +49,10 @@ struct Engine::Plan {
         std::uint32_t code_begin = 0, code_end = 0;
         std::uint32_t consequent_begin = 0, consequent_end = 0;
         double weight = 1.0;
+        // The common Takagi-Sugeno rule -- one unhedged Constant consequent -- is fired inline:
+        // simple_output is its output (or -1) and simple_value its constant.
+        std::int32_t simple_output = -1;
+        double simple_value = 0.0;
     };
     /// A block whose rules are all plain conjunctions over the same inputs, indexed by the
     /// tuple of their terms. Only rules whose every term has a nonzero degree can fire (a

@@ -65,12 +65,12 @@ std::vector<NamedTerm> read_terms(const JsonNode& node, std::size_t input_count)
 }
 
 std::shared_ptr<const Defuzzifier> read_defuzzifier(const JsonNode& node) {
+    // Without a resolution, integrating defuzzifiers are exact where the set allows it.
     if (node.value().is_string()) {
-        return at_node(node, [&] { return make_defuzzifier(node.as_string(), kDefaultResolution); });
+        return at_node(node, [&] { return make_defuzzifier(node.as_string(), 0); });
     }
     node.expect_object({"type", "resolution"});
-    const int resolution = node.has("resolution") ? node.at("resolution").as_int(1, 10'000'000)
-                                                  : kDefaultResolution;
+    const int resolution = node.has("resolution") ? node.at("resolution").as_int(1, 10'000'000) : 0;
     const JsonNode type = node.at("type");
     return at_node(type, [&] { return make_defuzzifier(type.as_string(), resolution); });
 }

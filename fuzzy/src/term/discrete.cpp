@@ -7,7 +7,9 @@
 namespace fuzzy {
 
 DiscreteTerm::DiscreteTerm(std::vector<std::pair<double, double>> points, double height)
-    : Term(height), points_(std::move(points)) {}
+    : Term(height), points_(std::move(points)) {
+    for (const auto& [x, y] : points_) vertices_.push_back({x, height * y});
+}
 
 std::shared_ptr<const Term> DiscreteTerm::create(std::span<const double> p, double height) {
     if (p.size() < 4 || p.size() % 2 != 0) {

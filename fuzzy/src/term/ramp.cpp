@@ -5,7 +5,11 @@
 namespace fuzzy {
 
 RampTerm::RampTerm(double start, double end, double height) noexcept
-    : Term(height), start_(start), end_(end) {}
+    : Term(height),
+      start_(start),
+      end_(end),
+      vertices_{start < end ? std::array<Vertex, 2>{{{start, 0.0}, {end, height}}}
+                            : std::array<Vertex, 2>{{{end, height}, {start, 0.0}}}} {}
 
 std::shared_ptr<const Term> RampTerm::create(std::span<const double> p, double height) {
     detail::expect_parameters("Ramp", p, 2, "start end");

@@ -5,7 +5,7 @@
 namespace fuzzy {
 
 RectangleTerm::RectangleTerm(double start, double end, double height) noexcept
-    : Term(height), start_(start), end_(end) {}
+    : Term(height), start_(start), end_(end), vertices_{{{start, 0.0}, {start, height}, {end, height}, {end, 0.0}}} {}
 
 std::shared_ptr<const Term> RectangleTerm::create(std::span<const double> p, double height) {
     detail::expect_parameters("Rectangle", p, 2, "start end");

@@ -5,7 +5,7 @@
 namespace fuzzy {
 
 TrapezoidTerm::TrapezoidTerm(double a, double b, double c, double d, double height) noexcept
-    : Term(height), a_(a), b_(b), c_(c), d_(d) {}
+    : Term(height), a_(a), b_(b), c_(c), d_(d), vertices_{{{a, 0.0}, {b, height}, {c, height}, {d, 0.0}}} {}
 
 std::shared_ptr<const Term> TrapezoidTerm::create(std::span<const double> p, double height) {
     detail::expect_parameters("Trapezoid", p, 4, "a b c d");

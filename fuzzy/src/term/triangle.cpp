@@ -5,7 +5,7 @@
 namespace fuzzy {
 
 TriangleTerm::TriangleTerm(double a, double b, double c, double height) noexcept
-    : Term(height), a_(a), b_(b), c_(c) {}
+    : Term(height), a_(a), b_(b), c_(c), vertices_{{{a, 0.0}, {b, height}, {c, 0.0}}} {}
 
 std::shared_ptr<const Term> TriangleTerm::create(std::span<const double> p, double height) {
     detail::expect_parameters("Triangle", p, 3, "a b c");

@@ -22,13 +22,14 @@ public:
     [[nodiscard]] std::string_view type_name() const noexcept override { return "Discrete"; }
     [[nodiscard]] double membership(double x) const noexcept override;
     [[nodiscard]] std::vector<double> parameters() const override;
-    [[nodiscard]] bool is_piecewise_linear() const noexcept override { return true; }
+    [[nodiscard]] std::span<const Vertex> vertices() const noexcept override { return vertices_; }
     [[nodiscard]] const std::vector<std::pair<double, double>>& points() const noexcept {
         return points_;
     }
 
 private:
     std::vector<std::pair<double, double>> points_;
+    std::vector<Vertex> vertices_;
 };
 
 }  // namespace fuzzy

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <array>
 #include <span>
 
 #include "fuzzy/term.hpp"
@@ -20,13 +21,14 @@ public:
     [[nodiscard]] std::string_view type_name() const noexcept override { return "Rectangle"; }
     [[nodiscard]] double membership(double x) const noexcept override;
     [[nodiscard]] std::vector<double> parameters() const override;
-    [[nodiscard]] bool is_piecewise_linear() const noexcept override { return true; }
+    [[nodiscard]] std::span<const Vertex> vertices() const noexcept override { return vertices_; }
     [[nodiscard]] double start() const noexcept { return start_; }
     [[nodiscard]] double end() const noexcept { return end_; }
 
 private:
     double start_;  ///< left edge
     double end_;  ///< right edge
+    std::array<Vertex, 4> vertices_;  // derived from the parameters above
 };
 
 }  // namespace fuzzy

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <array>
 #include <span>
 
 #include "fuzzy/term.hpp"
@@ -20,7 +21,7 @@ public:
     [[nodiscard]] std::string_view type_name() const noexcept override { return "Triangle"; }
     [[nodiscard]] double membership(double x) const noexcept override;
     [[nodiscard]] std::vector<double> parameters() const override;
-    [[nodiscard]] bool is_piecewise_linear() const noexcept override { return true; }
+    [[nodiscard]] std::span<const Vertex> vertices() const noexcept override { return vertices_; }
     [[nodiscard]] double a() const noexcept { return a_; }
     [[nodiscard]] double b() const noexcept { return b_; }
     [[nodiscard]] double c() const noexcept { return c_; }
@@ -29,6 +30,7 @@ private:
     double a_;  ///< left foot
     double b_;  ///< peak
     double c_;  ///< right foot
+    std::array<Vertex, 3> vertices_;  // derived from the parameters above
 };
 
 }  // namespace fuzzy

@@ -1,0 +1,39 @@
+# Benchmarks: our engine against fuzzylite on the same rule bases (docs/benchmarks.md).
+# fuzzylite is linked into the benchmark executable only, never into the library.
+find_package(benchmark REQUIRED)
+
+# fuzzylite installs a targets file but no config file, so find_package(fuzzylite) fails;
+# use its pkg-config file, or look for the header and library directly.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(FUZZYLITE QUIET IMPORTED_TARGET fuzzylite)
+endif()
+set(FUZZY_BENCH_FUZZYLITE_TARGET "")
+if(FUZZYLITE_FOUND)
+  set(FUZZY_BENCH_FUZZYLITE_TARGET PkgConfig::FUZZYLITE)
+else()
+  find_path(FUZZYLITE_INCLUDE_DIR fl/Headers.h)
+  find_library(FUZZYLITE_LIBRARY NAMES fuzzylite)
+  if(FUZZYLITE_INCLUDE_DIR AND FUZZYLITE_LIBRARY)
+    add_library(fuzzy_bench_fuzzylite INTERFACE IMPORTED)
+    target_include_directories(fuzzy_bench_fuzzylite SYSTEM INTERFACE ${FUZZYLITE_INCLUDE_DIR})
+    target_link_libraries(fuzzy_bench_fuzzylite INTERFACE ${FUZZYLITE_LIBRARY})
+    set(FUZZY_BENCH_FUZZYLITE_TARGET fuzzy_bench_fuzzylite)
+  endif()
+endif()
+
+add_executable(bench_engines bench_engines.cpp)
+target_link_libraries(bench_engines PRIVATE fuzzy::fuzzy benchmark::benchmark)
+# The rule files are read from the source tree; FUZZY_RULES_DIR overrides this at run time.
+target_compile_definitions(bench_engines PRIVATE
+                           FUZZY_BENCH_RULES_DIR="${FUZZY_SOURCE_RULES_DIR}")
+fuzzy_set_warnings(bench_engines)
+
+if(FUZZY_BENCH_FUZZYLITE_TARGET)
+  message(STATUS "bench: comparing against fuzzylite")
+  target_link_libraries(bench_engines PRIVATE ${FUZZY_BENCH_FUZZYLITE_TARGET})
+  target_compile_definitions(bench_engines PRIVATE FUZZY_BENCH_WITH_FUZZYLITE=1)
+else()
+  message(STATUS "bench: fuzzylite not found (no pkg-config file, header or library); "
+                 "building the benchmarks of our engine only")
+endif()

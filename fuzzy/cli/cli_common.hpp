@@ -1,0 +1,82 @@
+#pragma once
+
+// Shared pieces of the `fuzzy` command-line tool: loading, number parsing and formatting,
+// and the error type that main() turns into "fuzzy: ..." on stderr and exit status 2.
+
+#include <functional>
+#include <initializer_list>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "fuzzy/engine.hpp"
+
+namespace fuzzy::cli {
+
+/// Exit status for usage and input errors (CLI11's own codes are remapped to it too).
+inline constexpr int kExitUsage = 2;
+
+/// A usage or input error; its message becomes the single stderr line "fuzzy: <message>".
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// A subcommand: its CLI11 node and what to do when it was given.
+struct Command {
+    CLI::App* app = nullptr;
+    std::function<void()> run;
+};
+
+Command add_check_command(CLI::App& parent);
+Command add_eval_command(CLI::App& parent);
+Command add_explain_command(CLI::App& parent);
+Command add_export_command(CLI::App& parent);
+
+/// How numbers are printed: `decimals` < 0 means "%.9g" (nine significant digits, enough for
+/// any output of a rule base), otherwise fixed-point with that many decimals, like
+/// fuzzylite's -decimals.
+struct NumberFormat {
+    int decimals = -1;
+};
+
+/// Adds the shared --decimals option to a subcommand.
+void add_decimals_option(CLI::App& command, NumberFormat& format);
+
+[[nodiscard]] std::string format_number(double value, const NumberFormat& format);
+
+/// Parses a whole token as a double ("1.5", "-2e3", "nan", "inf", "+4"); nullopt otherwise.
+[[nodiscard]] std::optional<double> parse_number(std::string_view text) noexcept;
+
+/// The whole content of `path`, or of stdin when `path` is "-". Throws UsageError naming the
+/// file and the system's reason when it cannot be read.
+[[nodiscard]] std::string read_input_file(const std::string& path);
+
+/// Reads and compiles a rule file; fuzzy::Error from the library passes through unchanged.
+[[nodiscard]] Engine load_engine_file(const std::string& path);
+
+/// Turns NAME=VALUE arguments into one value per engine input, in input order. Throws
+/// UsageError for a malformed argument, an unknown or repeated name, a value that is not a
+/// number, and a missing input.
+[[nodiscard]] std::vector<double> parse_assignments(const Engine& engine,
+                                                    std::span<const std::string> assignments);
+
+/// The parts joined into one string. Messages are built with this rather than chains of
+/// operator+, which GCC 12 misreports under -Wrestrict when a literal comes first.
+[[nodiscard]] std::string cat(std::initializer_list<std::string_view> parts);
+
+/// "a, b, c": for messages that list what would have been accepted.
+[[nodiscard]] std::string join_input_names(const Engine& engine);
+
+/// Replaces line breaks so that every diagnostic stays on one line.
+[[nodiscard]] std::string one_line(std::string_view text);
+
+/// "[0, 5]"
+[[nodiscard]] std::string format_range(double min, double max);
+
+}  // namespace fuzzy::cli

@@ -1,0 +1,58 @@
+// fuzzy export ENGINE.json [--to fll|json] [-o FILE]
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli_common.hpp"
+#include "fuzzy/engine.hpp"
+#include "fuzzy/io/fll_writer.hpp"
+#include "fuzzy/io/json_loader.hpp"
+
+namespace fuzzy::cli {
+namespace {
+
+struct ExportOptions {
+    std::string engine_path;
+    std::string format = "fll";
+    std::string output_path;
+};
+
+void write_output(const std::string& text, const std::string& path) {
+    if (path.empty() || path == "-") {
+        std::cout << text;
+        return;
+    }
+    std::ofstream file(path, std::ios::binary | std::ios::trunc);
+    if (!file) throw UsageError(cat({"cannot write '", path, "': ", std::strerror(errno)}));
+    file << text;
+    file.close();
+    if (!file) throw UsageError(cat({"cannot write '", path, "': ", std::strerror(errno ? errno : EIO)}));
+}
+
+}  // namespace
+
+Command add_export_command(CLI::App& parent) {
+    auto options = std::make_shared<ExportOptions>();
+    CLI::App* command = parent.add_subcommand(
+        "export", "Write the engine as fuzzylite FLL (for the fuzzylite tool) or as JSON");
+    command->add_option("engine", options->engine_path, "Rule file (JSON), or - for stdin")
+        ->type_name("ENGINE.json")
+        ->required();
+    command->add_option("--to", options->format, "Output format (default: fll)")
+        ->type_name("FORMAT")
+        ->check(CLI::IsMember({"fll", "json"}));
+    command->add_option("-o,--output", options->output_path, "Write to FILE instead of stdout")
+        ->type_name("FILE");
+    return {command, [options] {
+                const Engine engine = load_engine_file(options->engine_path);
+                // Build the whole text first so a failure never leaves a truncated file.
+                const std::string text = options->format == "json" ? to_json(engine) : to_fll(engine);
+                write_output(text, options->output_path);
+            }};
+}
+
+}  // namespace fuzzy::cli

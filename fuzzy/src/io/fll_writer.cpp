@@ -1,0 +1,264 @@
+#include "fuzzy/io/fll_writer.hpp"
+
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <set>
+#include <span>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include "fuzzy/defuzzifier.hpp"
+#include "fuzzy/error.hpp"
+#include "fuzzy/rule.hpp"
+#include "fuzzy/term.hpp"
+#include "fuzzy/variable.hpp"
+
+namespace fuzzy {
+namespace {
+
+// The format fuzzylite 6 reads (FllImporter); see /usr/share/doc/fuzzylite/examples/*.fll.
+constexpr std::string_view kIndent = "  ";
+
+/// Shortest text that parses back to exactly `value` (at most 17 significant digits), so
+/// fuzzylite evaluates the very same doubles; fuzzylite spells the non-finite ones
+/// nan, inf and -inf.
+std::string format_number(double value) {
+    if (std::isnan(value)) return "nan";
+    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+    std::array<char, 64> buffer{};
+    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    if (result.ec != std::errc{}) return "nan";  // cannot happen: 64 chars always suffice
+    return {buffer.data(), result.ptr};
+}
+
+std::string format_numbers(std::span<const double> values) {
+    std::string text;
+    for (const double value : values) {
+        if (!text.empty()) text += ' ';
+        text.append(format_number(value));
+    }
+    return text;
+}
+
+/// "AlgebraicProduct", "algebraic_product" and "algebraic product" all become
+/// "algebraicproduct", so the mapping does not depend on how the library spells its names.
+std::string normalized(std::string_view name) {
+    std::string key;
+    for (const char c : name) {
+        if (c == '_' || c == '-' || c == ' ') continue;
+        key += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    return key;
+}
+
+/// Maps one of our operator, defuzzifier or term names to fuzzylite's class name. Throws when
+/// fuzzylite has no such class, because writing it anyway would give an FLL file that either
+/// fails to load or silently means something else.
+std::string fuzzylite_name(std::string_view ours, std::span<const std::string_view> known,
+                           std::string_view what, const std::string& source) {
+    const std::string key = normalized(ours);
+    for (const std::string_view candidate : known) {
+        if (normalized(candidate) == key) return std::string(candidate);
+    }
+    std::string detail = "cannot write ";
+    detail.append(what).append(" '").append(ours).append("' as FLL: fuzzylite 6 has no such class");
+    throw Error(source, "", std::move(detail));
+}
+
+constexpr std::array<std::string_view, 7> kTNorms = {
+    "Minimum",         "AlgebraicProduct", "BoundedDifference", "DrasticProduct",
+    "EinsteinProduct", "HamacherProduct",  "NilpotentMinimum"};
+constexpr std::array<std::string_view, 8> kSNorms = {
+    "Maximum",     "AlgebraicSum", "BoundedSum",        "DrasticSum",
+    "EinsteinSum", "HamacherSum",  "NilpotentMaximum",  "NormalizedSum"};
+constexpr std::array<std::string_view, 7> kDefuzzifiers = {
+    "Centroid",         "Bisector",        "MeanOfMaximum",  "SmallestOfMaximum",
+    "LargestOfMaximum", "WeightedAverage", "WeightedSum"};
+// fuzzylite's term classes whose FLL parameters are plain numbers.
+constexpr std::array<std::string_view, 20> kTerms = {
+    "Bell",     "Binary",       "Concave",  "Constant",          "Cosine",
+    "Discrete", "Gaussian",     "GaussianProduct", "Linear",     "PiShape",
+    "Ramp",     "Rectangle",    "SShape",   "Sigmoid",           "SigmoidDifference",
+    "SigmoidProduct", "Spike",  "Trapezoid", "Triangle",         "ZShape"};
+
+// Words fuzzylite's rule parser treats specially: a variable or term with one of these names
+// would be read as a keyword or a hedge ("very"), so such names get a trailing underscore.
+constexpr std::array<std::string_view, 12> kReservedWords = {
+    "if",  "is",        "then",      "and",  "or",     "with",
+    "any", "extremely", "not",       "seldom", "somewhat", "very"};
+
+/// A fuzzylite identifier: fuzzylite keeps only [A-Za-z0-9_.] (Op::validName drops the
+/// rest), so other characters become '_' here, which keeps distinct names distinct more often
+/// than dropping them; `taken` resolves the remaining clashes with a numeric suffix.
+std::string valid_name(std::string_view name, std::set<std::string>& taken) {
+    std::string result;
+    for (const char c : name) {
+        const bool ok = c == '_' || c == '.' || std::isalnum(static_cast<unsigned char>(c)) != 0;
+        result += ok ? c : '_';
+    }
+    if (result.empty()) result = "unnamed";
+    for (const std::string_view word : kReservedWords) {
+        if (result == word) {
+            result += '_';
+            break;
+        }
+    }
+    if (taken.contains(result)) {
+        for (int suffix = 2;; ++suffix) {
+            std::string candidate = result;
+            candidate.append("_").append(std::to_string(suffix));
+            if (!taken.contains(candidate)) {
+                result = std::move(candidate);
+                break;
+            }
+        }
+    }
+    taken.insert(result);
+    return result;
+}
+
+/// Free text on one line: FLL is line-based, so a newline in a description would end the entry.
+std::string one_line(std::string_view text) {
+    std::string result;
+    for (const char c : text) result += (c == '\n' || c == '\r') ? ' ' : c;
+    return result;
+}
+
+template <typename Variable>
+void rename_terms(Variable& variable) {
+    std::set<std::string> taken;
+    for (NamedTerm& term : variable.terms) term.name = valid_name(term.name, taken);
+}
+
+/// "Key: value" at the start of a line: the sections (Engine, InputVariable, RuleBlock).
+void section(std::string& out, std::string_view key, std::string_view value) {
+    out.append(key).append(": ").append(value).append("\n");
+}
+
+/// "  key: value": the properties inside a section.
+void property(std::string& out, std::string_view key, std::string_view value) {
+    out.append(kIndent).append(key).append(": ").append(value).append("\n");
+}
+
+void write_terms(std::string& out, const std::vector<NamedTerm>& terms, const std::string& source) {
+    for (const NamedTerm& named : terms) {
+        const Term& term = *named.shape;
+        std::string value = named.name;
+        value.append(" ").append(fuzzylite_name(term.type_name(), kTerms, "term type", source));
+        const std::vector<double> parameters = term.parameters();
+        if (!parameters.empty()) value.append(" ").append(format_numbers(parameters));
+        // fuzzylite's Constant and Linear have no height: an extra number would be read as
+        // another coefficient.
+        if (!term.is_sugeno() && term.height() != 1.0) {
+            value.append(" ").append(format_number(term.height()));
+        }
+        property(out, "term", value);
+    }
+}
+
+std::string defuzzifier_line(const Defuzzifier& defuzzifier, const std::string& source) {
+    std::string text = fuzzylite_name(defuzzifier.type_name(), kDefuzzifiers, "defuzzifier",
+                                      source);
+    if (defuzzifier.is_weighted()) {
+        // Our weighted outputs hold only Constant/Linear consequents; saying so spares
+        // fuzzylite its Automatic guess (which would pick Tsukamoto for monotonic terms).
+        text += " TakagiSugeno";
+    } else if (defuzzifier.resolution() > 0) {
+        text.append(" ").append(std::to_string(defuzzifier.resolution()));
+    }
+    return text;
+}
+
+bool is_sugeno(const OutputVariable& output) {
+    return output.defuzzifier && output.defuzzifier->is_weighted();
+}
+
+bool only_sugeno_consequents(const RuleBlock& block, const std::vector<OutputVariable>& outputs) {
+    for (const Rule& rule : block.rules) {
+        for (const Proposition& consequent : rule.consequents) {
+            if (!is_sugeno(outputs.at(consequent.variable))) return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+std::string to_fll(const Engine& engine) {
+    const std::string& source = engine.source();
+
+    // Rename on copies so that the canonical rule text (to_string) uses the same valid names
+    // as the variable and term declarations. Variables share one namespace in fuzzylite.
+    std::vector<InputVariable> inputs = engine.inputs();
+    std::vector<OutputVariable> outputs = engine.outputs();
+    std::set<std::string> variable_names;
+    for (InputVariable& input : inputs) {
+        input.name = valid_name(input.name, variable_names);
+        rename_terms(input);
+    }
+    for (OutputVariable& output : outputs) {
+        output.name = valid_name(output.name, variable_names);
+        rename_terms(output);
+    }
+
+    std::string out;
+    std::set<std::string> engine_names;
+    section(out, "Engine", valid_name(engine.name(), engine_names));
+    if (!engine.description().empty()) section(out, "description", one_line(engine.description()));
+
+    for (const InputVariable& input : inputs) {
+        section(out, "InputVariable", input.name);
+        if (!input.description.empty()) property(out, "description", one_line(input.description));
+        property(out, "enabled", "true");
+        property(out, "range", format_number(input.range.min) + ' ' + format_number(input.range.max));
+        property(out, "lock-range", input.lock_range ? "true" : "false");
+        write_terms(out, input.terms, source);
+    }
+
+    for (const OutputVariable& output : outputs) {
+        section(out, "OutputVariable", output.name);
+        if (!output.description.empty()) property(out, "description", one_line(output.description));
+        property(out, "enabled", "true");
+        property(out, "range", format_number(output.range.min) + ' ' + format_number(output.range.max));
+        property(out, "lock-range", output.lock_range ? "true" : "false");
+        // A Sugeno output has no fuzzy set to aggregate; fuzzylite expects "none" there.
+        property(out, "aggregation",
+                 is_sugeno(output)
+                     ? std::string("none")
+                     : fuzzylite_name(output.aggregation.name(), kSNorms, "aggregation", source));
+        property(out, "defuzzifier",
+                 output.defuzzifier ? defuzzifier_line(*output.defuzzifier, source) : "none");
+        property(out, "default", format_number(output.default_value));
+        property(out, "lock-previous", "false");
+        write_terms(out, output.terms, source);
+    }
+
+    std::set<std::string> block_names;
+    for (const RuleBlock& block : engine.rule_blocks()) {
+        // fuzzylite allows an unnamed block ("RuleBlock: "), as in its own examples.
+        section(out, "RuleBlock", block.name.empty() ? std::string() : valid_name(block.name, block_names));
+        if (!block.description.empty()) property(out, "description", one_line(block.description));
+        property(out, "enabled", "true");
+        property(out, "conjunction",
+                 fuzzylite_name(block.conjunction.name(), kTNorms, "conjunction", source));
+        property(out, "disjunction",
+                 fuzzylite_name(block.disjunction.name(), kSNorms, "disjunction", source));
+        // Sugeno consequents are crisp values, so fuzzylite wants no implication for a block
+        // that only has those (a hybrid engine may mix both kinds in one block; fuzzylite's
+        // weighted defuzzifiers ignore the implication then).
+        property(out, "implication",
+                 only_sugeno_consequents(block, outputs)
+                     ? std::string("none")
+                     : fuzzylite_name(block.implication.name(), kTNorms, "implication", source));
+        property(out, "activation", "General");
+        for (const Rule& rule : block.rules) property(out, "rule", to_string(rule, inputs, outputs));
+    }
+    return out;
+}
+
+}  // namespace fuzzy

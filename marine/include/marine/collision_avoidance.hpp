@@ -1,0 +1,108 @@
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string_view>
+#include <optional>
+#include <vector>
+
+#include "fuzzy/engine.hpp"
+#include "marine/collision_geometry.hpp"
+
+namespace marine {
+
+/// How the psi_ca of several engaged obstacles become one offset (the paper covers one).
+enum class Combination {
+    /// The engaged obstacle with the smallest time to CPA decides alone (ties: the nearer).
+    most_threatening,
+    /// Weighted average of the engaged obstacles' psi_ca, weight 1 / (1 + tcpa_min).
+    weighted,
+};
+
+/// "most_threatening" or "weighted".
+[[nodiscard]] std::string_view to_string(Combination combination) noexcept;
+/// The combination named `name`, if any.
+[[nodiscard]] std::optional<Combination> combination_from_string(std::string_view name) noexcept;
+
+/// The gate and blending of the collision-avoidance mode (section 6 of reconstruction.md:
+/// the paper does not say when the mode is active).
+struct CollisionAvoidanceSettings {
+    /// Obstacles beyond this range are ignored (also the d_obs universe of the rule files).
+    double detection_range_nm = 5.0;
+    /// An obstacle engages when it is in range, closing (tcpa > 0) and its straight-line
+    /// CPA is closer than this.
+    double activation_dcpa_nm = 1.5;
+    /// An engaged obstacle stays engaged until the range opens (tcpa = 0), it leaves the
+    /// detection range, or its predicted CPA exceeds this (hysteresis against chatter).
+    double release_dcpa_nm = 3.0;
+    /// The applied offset moves towards its target at most this fast, so engaging,
+    /// releasing or switching obstacles never makes the desired heading jump.
+    double offset_rate_deg_per_min = 30.0;
+    /// +1 applies psi_ca as printed (positive to port); -1 flips it (for experiments).
+    double psi_ca_sign = 1.0;
+    /// While engaged in the safe region, the track-keeping heading is replaced by the leg's
+    /// course, blended in and out at `engagement_rate_per_min`. Without this, the return
+    /// pull of eq. (3) (up to ~70 deg for S = 1 half a mile off the track) cancels psi_ca.
+    /// false gives the paper's literal eq. (5).
+    bool hold_course_while_avoiding = true;
+    /// How fast the engagement weight moves between 0 and 1 (1/min).
+    double engagement_rate_per_min = 0.5;
+    PhiReading phi_reading = PhiReading::course;
+    Combination combination = Combination::most_threatening;
+};
+
+/// One obstacle's contribution at the current outer step.
+struct ObstacleAssessment {
+    Encounter encounter;
+    bool engaged = false;
+    double psi_ca_deg = 0.0;   ///< the rule base's output (before the sign), 0 if not engaged
+};
+
+/// What the collision-avoidance mode commands at one outer step.
+struct AvoidanceOutput {
+    double offset_rad = 0.0;     ///< the applied (rate-limited) psi_ca, added to psi_tk
+    double target_deg = 0.0;     ///< the combined psi_ca before rate limiting
+    bool active = false;         ///< some obstacle is engaged, or the offset is still nonzero
+    int selected = -1;           ///< index of the deciding obstacle, -1 if none / blended
+    /// Rate-limited weight in [0, 1]: 1 while some obstacle is engaged, ramping to 0 after.
+    double engagement = 0.0;
+};
+
+/// Psi_ca from the 210-rule base (eq. 4-5) with a gate, hysteresis and a rate limit.
+class CollisionAvoider {
+public:
+    /// Uses `engine` (inputs d_obs, v_rel, theta, phi; output psi_ca). Throws `fuzzy::Error`
+    /// if the engine lacks those variables.
+    CollisionAvoider(fuzzy::Engine engine, CollisionAvoidanceSettings settings,
+                     std::size_t obstacle_count);
+
+    /// The settings in use.
+    [[nodiscard]] const CollisionAvoidanceSettings& settings() const noexcept {
+        return settings_;
+    }
+
+    /// One outer step of `dt_min`: assesses every obstacle and returns the offset.
+    AvoidanceOutput update(const Kinematics& own, double heading_rad,
+                           std::span<const Kinematics> obstacles, double dt_min) noexcept;
+
+    /// The assessments of the last `update`, one per obstacle.
+    [[nodiscard]] const std::vector<ObstacleAssessment>& assessments() const noexcept {
+        return assessments_;
+    }
+
+    /// Evaluates the rule base alone for one encounter (degrees, before the sign).
+    [[nodiscard]] double psi_ca_deg(const Encounter& encounter) noexcept;
+
+private:
+    fuzzy::Engine engine_;
+    fuzzy::Workspace workspace_;
+    CollisionAvoidanceSettings settings_;
+    std::size_t d_index_ = 0, v_index_ = 0, theta_index_ = 0, phi_index_ = 0, out_index_ = 0;
+    std::vector<double> inputs_;
+    std::vector<double> outputs_;
+    std::vector<ObstacleAssessment> assessments_;
+    double offset_rad_ = 0.0;
+    double engagement_ = 0.0;
+};
+
+}  // namespace marine

@@ -1,0 +1,96 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fuzzy/error.hpp"
+#include "marine/collision_avoidance.hpp"
+#include "marine/course_controller.hpp"
+#include "marine/ship_model.hpp"
+#include "marine/track_keeping.hpp"
+
+namespace marine {
+
+/// A bad scenario file. It is a `fuzzy::Error`, so `what()` reads
+/// "file:/json/pointer: detail" (or "file:line:column: detail" for a syntax error), and a
+/// tool can catch scenario and rule-file errors alike.
+class ScenarioError : public fuzzy::Error {
+public:
+    using fuzzy::Error::Error;
+};
+
+/// An obstacle sailing a straight line at constant velocity (static when the velocity is 0).
+struct ObstacleSpec {
+    std::string name;                                  ///< label for plots ("O1" by default)
+    Eigen::Vector2d position_nm{0.0, 0.0};             ///< at t = 0
+    Eigen::Vector2d velocity_nm_per_min{0.0, 0.0};
+
+    /// Where the obstacle is at `time_min`.
+    [[nodiscard]] Eigen::Vector2d position_at(double time_min) const noexcept {
+        return position_nm + time_min * velocity_nm_per_min;
+    }
+};
+
+/// An encounter scenario: everything a simulation needs (units: nm, min, deg).
+/// The JSON format is described in docs/marine.md; only `own_ship` and `waypoints` are
+/// required, and every other field has the default written here.
+struct Scenario {
+    std::string name = "scenario";
+    std::filesystem::path source;            ///< the file it came from, empty if in memory
+
+    Eigen::Vector2d start_nm{0.0, 0.0};      ///< own_ship.x, own_ship.y
+    /// own_ship.heading_deg; when absent, the direction of the first leg.
+    double heading_deg = 0.0;
+    /// own_ship.speed, the initial surge speed; when absent, the steady speed S/f.
+    double speed_nm_per_min = 0.275;
+
+    /// The track. One waypoint in the file means a track from the start position to it.
+    std::vector<Eigen::Vector2d> waypoints;
+    TrackKeepingSettings track;              ///< mode.S, mode.max, regions.*, acceptance_radius_nm
+    std::vector<ObstacleSpec> obstacles;
+
+    double duration_min = 120.0;
+    double dt_min = 0.01;                    ///< inner (course controller, RK4) step
+    int outer_every = 10;                    ///< outer loop period, in inner steps
+    double safety_radius_nm = 0.5;
+    double collision_radius_nm = 0.1;
+    /// |cross-track| below which the ship counts as back on the track (rejoin metric).
+    double rejoin_tolerance_nm = 0.5;
+
+    ShipParameters ship;                     ///< "ship": {a, b, c, f, W, S, g1, g2, ...}
+    CourseControllerSettings controller;     ///< "controller": {kp, ki, kd}
+    CollisionAvoidanceSettings avoidance;    ///< "avoidance": {...}
+    bool avoidance_enabled = true;           ///< avoidance.enabled
+
+    std::filesystem::path track_keeping_rules;        ///< resolved path of rules.track_keeping
+    std::filesystem::path collision_avoidance_rules;  ///< resolved path of rules.collision_avoidance
+};
+
+/// The folders searched for a rule file named in a scenario, in order: `scenario_dir`
+/// (if not empty), the installed rules folder, the source tree's rules folder.
+[[nodiscard]] std::vector<std::filesystem::path> rule_search_path(
+    const std::filesystem::path& scenario_dir);
+
+/// Resolves a rule file name against `rule_search_path(scenario_dir)`; an absolute path is
+/// kept. Returns the first existing candidate, or the name as given if none exists (the
+/// loader then reports it missing).
+[[nodiscard]] std::filesystem::path resolve_rule_file(const std::filesystem::path& name,
+                                                      const std::filesystem::path& scenario_dir);
+
+/// Reads and validates a scenario file. Throws `ScenarioError` naming the file and the JSON
+/// pointer of the first bad field.
+[[nodiscard]] Scenario load_scenario(const std::filesystem::path& path);
+
+/// Same, from JSON text; `source_name` is used in messages and `base_dir` to resolve rules.
+[[nodiscard]] Scenario parse_scenario(std::string_view json, std::string_view source_name,
+                                      const std::filesystem::path& base_dir = {});
+
+/// The folder holding the paper's scenario files: the installed one if present, else the
+/// source tree's `marine/scenarios`.
+[[nodiscard]] std::filesystem::path default_scenario_dir();
+
+}  // namespace marine

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fuzzy/engine.hpp"
+#include "marine/scenario.hpp"
+#include "marine/ship_model.hpp"
+#include "marine/track_keeping.hpp"
+
+namespace marine {
+
+/// One recorded instant (recorded at every outer step and at the end).
+struct Sample {
+    double time_min = 0.0;
+    ShipState ship;
+    double sway_nm_per_min = 0.0;
+    double psi_d_rad = 0.0;       ///< desired heading, eq. (5)
+    double psi_tk_rad = 0.0;      ///< track-keeping heading, eq. (3)
+    double psi_ca_rad = 0.0;      ///< applied collision-avoidance offset
+    double cross_track_nm = 0.0;  ///< signed, to the current leg, positive to the left
+    Region region = Region::safe;
+    bool avoiding = false;        ///< collision-avoidance mode active
+    int target_obstacle = -1;     ///< the deciding obstacle, -1 if none
+    std::size_t leg = 0;          ///< index of the current leg's start waypoint
+};
+
+/// Per-obstacle figures of a run.
+struct ObstacleSummary {
+    double min_distance_nm = 0.0;
+    double time_of_min_min = 0.0;
+    Eigen::Vector2d own_at_min{0.0, 0.0};       ///< own position at the CPA
+    Eigen::Vector2d obstacle_at_min{0.0, 0.0};  ///< obstacle position at the CPA
+};
+
+/// The figures `summary.json` reports.
+struct Summary {
+    /// Own ship to any obstacle over the run, nm; empty without obstacles.
+    std::optional<double> min_distance_nm;
+    bool collision = false;                 ///< min distance < collision_radius_nm
+    bool clear_of_safety_radius = true;     ///< every pass at or beyond safety_radius_nm
+    bool reached_goal = false;              ///< the last waypoint was reached
+    double time_min = 0.0;                  ///< simulated time
+    double max_cross_track_nm = 0.0;
+    double final_cross_track_nm = 0.0;
+    double path_length_nm = 0.0;
+    /// Along-track position on the first leg where |cross-track| first fell below the rejoin
+    /// tolerance after the start; empty if it never did on that leg.
+    std::optional<double> rejoin_along_track_nm;
+    std::optional<double> rejoin_time_min;
+    /// Range of the unwrapped heading over the run; >= 360 means the ship turned a full circle.
+    double heading_span_deg = 0.0;
+    double max_abs_rudder_deg = 0.0;
+    bool finite = true;                     ///< no NaN or infinity appeared in the state
+    double avoidance_time_min = 0.0;        ///< time with the avoidance mode active
+    std::vector<ObstacleSummary> obstacles;
+};
+
+/// A finished run.
+struct SimulationResult {
+    Scenario scenario;
+    std::vector<Sample> samples;
+    Summary summary;
+};
+
+/// The rule engines a run needs; load once and reuse for many runs.
+struct RuleEngines {
+    fuzzy::Engine track_keeping;
+    std::optional<fuzzy::Engine> collision_avoidance;  ///< may be empty if no obstacles
+};
+
+/// Loads the engines a scenario names. Throws `fuzzy::Error` naming the bad file.
+[[nodiscard]] RuleEngines load_rule_engines(const Scenario& scenario);
+
+/// Runs `scenario` with the given engines until `duration_min` or the last waypoint.
+/// Never throws for a scenario that `parse_scenario` accepted, except `fuzzy::Error` when an
+/// engine lacks a variable the navigator needs.
+[[nodiscard]] SimulationResult simulate(const Scenario& scenario, const RuleEngines& engines);
+
+/// Loads the scenario's engines and runs it.
+[[nodiscard]] SimulationResult simulate(const Scenario& scenario);
+
+}  // namespace marine

@@ -1,0 +1,176 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include "fuzzy/io/json_loader.hpp"
+#include "marine/angles.hpp"
+#include "marine/output.hpp"
+#include "marine/paper.hpp"
+#include "marine/simulator.hpp"
+
+using namespace marine;
+
+namespace {
+Scenario paper_case(const std::string& file) { return load_scenario(std::string(MARINE_TEST_SCENARIO_DIR) + "/" + file); }
+}  // namespace
+
+TEST_CASE("simulation A: escape, then an ordered family of returns for S = 0..10", "[marine][paper][A]") {
+    const Scenario a = paper_case("A-track-keeping.json");
+    const RuleEngines engines = load_rule_engines(a);
+    double previous_rejoin = -1.0, previous_length = 1e9;
+    for (int s = 0; s <= 10; ++s) {
+        Scenario run = a;
+        run.track.mode_s = s;
+        const SimulationResult r = simulate(run, engines);
+        INFO("S = " << s);
+        REQUIRE(r.summary.finite);
+        // Leaves the danger region: the first recorded sample is in it, a later one is safe,
+        // and the escape heads straight at the track (-45 deg for the track y = x).
+        REQUIRE(r.samples.front().region == Region::danger);
+        CHECK(rad_to_deg(r.samples.front().psi_tk_rad) == Approx(-45.0));
+        double t_safe = -1.0;
+        for (const Sample& smp : r.samples) {
+            if (smp.region == Region::safe) {
+                t_safe = smp.time_min;
+                break;
+            }
+        }
+        CHECK(t_safe > 0.0);
+        CHECK(t_safe < 12.0);  // 2.07 nm at 0.275 nm/min plus the turn
+        REQUIRE(r.summary.rejoin_along_track_nm.has_value());
+        // Larger S leans further towards the next waypoint: it rejoins further along.
+        CHECK(*r.summary.rejoin_along_track_nm > previous_rejoin + 0.1);
+        previous_rejoin = *r.summary.rejoin_along_track_nm;
+        if (s >= 1) {
+            CHECK(r.summary.reached_goal);
+            CHECK(r.summary.path_length_nm < previous_length + 1e-9);  // and sails less
+            previous_length = r.summary.path_length_nm;
+        }
+        CHECK(r.summary.heading_span_deg < 360.0);
+    }
+}
+
+TEST_CASE("simulations B and C1-C8 with the default base: clear passes, back on track, goal reached",
+          "[marine][paper][BC]") {
+    for (const std::string& file : paper_scenario_files()) {
+        if (file[0] == 'A') continue;
+        const Scenario sc = paper_case(file);
+        REQUIRE(sc.collision_avoidance_rules.filename() == "collision_avoidance.json");
+        const SimulationResult r = simulate(sc);
+        INFO(sc.name << ": min distance " << r.summary.min_distance_nm.value_or(-1));
+        REQUIRE(r.summary.finite);
+        CHECK_FALSE(r.summary.collision);
+        CHECK(*r.summary.min_distance_nm >= sc.safety_radius_nm);
+        CHECK(r.summary.reached_goal);
+        CHECK(r.summary.final_cross_track_nm < 1.0);
+        CHECK(r.summary.heading_span_deg < 360.0);
+    }
+}
+
+TEST_CASE("the avoidance mode engages and releases without a heading jump", "[marine][gate]") {
+    const Scenario sc = paper_case("C1-head-on.json");
+    const SimulationResult r = simulate(sc);
+    bool engaged = false, released = false;
+    const double dt_outer = sc.dt_min * sc.outer_every;
+    for (std::size_t i = 1; i < r.samples.size(); ++i) {
+        const Sample& a = r.samples[i - 1];
+        const Sample& b = r.samples[i];
+        if (b.avoiding && !a.avoiding) engaged = true;
+        if (a.avoiding && !b.avoiding) released = true;
+        if (b.time_min - a.time_min > dt_outer * 1.01) continue;  // the final sample
+        // The applied psi_ca never moves faster than the rate limit...
+        CHECK(std::abs(rad_to_deg(b.psi_ca_rad - a.psi_ca_rad)) <=
+              sc.avoidance.offset_rate_deg_per_min * dt_outer + 1e-9);
+        // ...and psi_d changes only as fast as psi_tk plus that limit plus the course hold.
+        const double dpsi_d = std::abs(rad_to_deg(angle_diff_rad(b.psi_d_rad, a.psi_d_rad)));
+        const double dpsi_tk = std::abs(rad_to_deg(angle_diff_rad(b.psi_tk_rad, a.psi_tk_rad)));
+        CHECK(dpsi_d <= dpsi_tk + sc.avoidance.offset_rate_deg_per_min * dt_outer +
+                            rad_to_deg(sc.avoidance.engagement_rate_per_min * dt_outer * pi) + 1e-6);
+    }
+    CHECK(r.samples.front().avoiding);  // C1 threatens from the start
+    CHECK(released);
+    (void)engaged;
+}
+
+TEST_CASE("several obstacles at once", "[marine][multi]") {
+    Scenario sc = paper_case("C1-head-on.json");
+    sc.obstacles.push_back({"second", {44, 10.3}, {-0.1, 0}});
+    sc.obstacles.push_back({"static", {50, 9.9}, {0, 0}});
+    const SimulationResult r = simulate(sc);
+    REQUIRE(r.summary.obstacles.size() == 3);
+    for (const ObstacleSummary& o : r.summary.obstacles) CHECK(o.min_distance_nm >= sc.safety_radius_nm);
+    CHECK(r.summary.reached_goal);
+    const std::string csv = trajectory_csv(r);
+    CHECK(csv.find("obs3_x_nm,obs3_y_nm") != std::string::npos);
+}
+
+TEST_CASE("summary.json carries the required fields", "[marine][output]") {
+    const SimulationResult r = simulate(paper_case("C7-left-side.json"));
+    const std::string j = summary_json(r);
+    for (const char* key : {"\"min_distance_nm\"", "\"collision\"", "\"reached_goal\"", "\"time_min\"",
+                            "\"max_cross_track_nm\"", "\"final_cross_track_nm\"", "\"path_length_nm\"",
+                            "\"obstacles\"", "\"time_of_min_min\""}) {
+        CHECK(j.find(key) != std::string::npos);
+    }
+}
+
+// Seeded random encounters: one to three obstacles, each on a straight course that passes
+// within the safety radius of the own ship's straight course (a collision course if nobody
+// manoeuvred). The shares are recorded in docs/marine.md.
+TEST_CASE("random encounters", "[marine][random]") {
+    std::mt19937 rng(20240611);
+    std::uniform_real_distribution<double> uni(0.0, 1.0);
+    const int runs = 240;
+    Scenario base;
+    base.name = "random";
+    base.start_nm = {0, 0};
+    base.heading_deg = 0.0;
+    base.speed_nm_per_min = 0.275;
+    base.waypoints = {{0, 0}, {18, 0}};
+    base.duration_min = 150.0;
+    base.dt_min = 0.02;
+    base.outer_every = 5;  // outer loop still every 0.1 min
+    base.track_keeping_rules = MARINE_TEST_RULES_DIR "/track_keeping.json";
+    base.collision_avoidance_rules = MARINE_TEST_RULES_DIR "/collision_avoidance.json";
+    const RuleEngines engines{fuzzy::load_engine(base.track_keeping_rules),
+                              fuzzy::load_engine(base.collision_avoidance_rules)};
+    int no_collision = 0, all_clear = 0, reached = 0;
+    double worst = 1e9;
+    for (int i = 0; i < runs; ++i) {
+        Scenario sc = base;
+        const int n = 1 + static_cast<int>(uni(rng) * 3.0);
+        for (int k = 0; k < n; ++k) {
+            const double t_meet = 10.0 + 30.0 * uni(rng);
+            const Eigen::Vector2d own_at_meet(0.275 * t_meet, 0.0);
+            const double miss = sc.safety_radius_nm * std::sqrt(uni(rng));
+            const double miss_dir = 2.0 * pi * uni(rng);
+            const bool is_static = uni(rng) < 0.25;
+            const double speed = is_static ? 0.0 : 0.05 + 0.3 * uni(rng);
+            const double course = 2.0 * pi * uni(rng);
+            const Eigen::Vector2d v(speed * std::cos(course), speed * std::sin(course));
+            const Eigen::Vector2d meet = own_at_meet + miss * Eigen::Vector2d(std::cos(miss_dir), std::sin(miss_dir));
+            ObstacleSpec o{"O" + std::to_string(k + 1), meet - t_meet * v, v};
+            // Keep the set-up fair: no obstacle starts within 1.5 nm of the own ship.
+            if (o.position_nm.norm() < 1.5) { --k; continue; }
+            sc.obstacles.push_back(o);
+        }
+        const SimulationResult r = simulate(sc, engines);
+        INFO("encounter " << i);
+        REQUIRE(r.summary.finite);
+        CHECK(r.summary.heading_span_deg < 360.0);  // never spins in circles
+        no_collision += !r.summary.collision;
+        all_clear += r.summary.clear_of_safety_radius;
+        reached += r.summary.reached_goal;
+        worst = std::min(worst, *r.summary.min_distance_nm);
+    }
+    const double share_safe = static_cast<double>(no_collision) / runs;
+    const double share_clear = static_cast<double>(all_clear) / runs;
+    std::printf("random encounters: %d runs, no collision %.1f %%, all passes >= safety radius %.1f %%, "
+                "goal reached %.1f %%, worst min distance %.3f nm\n",
+                runs, 100.0 * share_safe, 100.0 * share_clear, 100.0 * reached / runs, worst);
+    CHECK(share_safe >= 0.95);
+    CHECK(share_clear >= 0.80);
+}
