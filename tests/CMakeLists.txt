@@ -14,7 +14,7 @@ fuzzy_set_warnings(fuzzy_tests)
 catch_discover_tests(fuzzy_tests)
 
 # Further test groups own a folder each.
-foreach(group IN ITEMS cli marine consumer schema)
+foreach(group IN ITEMS cli marine consumer schema fll plot tutorial)
   if(group STREQUAL "marine" AND NOT TARGET fuzzy::marine)
     continue()  # FUZZY_BUILD_MARINE is OFF
   endif()

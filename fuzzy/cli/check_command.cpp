@@ -12,6 +12,7 @@ namespace {
 
 struct CheckOptions {
     std::string engine_path;
+    std::string input_format;  ///< empty: by extension
 };
 
 std::string describe_term(const NamedTerm& term) {
@@ -104,11 +105,12 @@ void print_summary(std::ostream& out, const Engine& engine) {
 Command add_check_command(CLI::App& parent) {
     auto options = std::make_shared<CheckOptions>();
     CLI::App* command = parent.add_subcommand("check", "Validate a rule file and print a summary");
-    command->add_option("engine", options->engine_path, "Rule file (JSON), or - for stdin")
+    command->add_option("engine", options->engine_path, "Rule file (JSON or FLL), or - for stdin")
         ->type_name("ENGINE.json")
         ->required();
+    add_format_option(*command, options->input_format);
     return {command, [options] {
-                const Engine engine = load_engine_file(options->engine_path);
+                const Engine engine = load_any(options->engine_path, options->input_format);
                 print_summary(std::cout, engine);
             }};
 }

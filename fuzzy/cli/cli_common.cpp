@@ -11,6 +11,7 @@
 #include <iterator>
 #include <system_error>
 
+#include "fuzzy/io/fll_reader.hpp"
 #include "fuzzy/io/json_loader.hpp"
 
 namespace fuzzy::cli {
@@ -69,9 +70,38 @@ std::string read_input_file(const std::string& path) {
     return text;
 }
 
-Engine load_engine_file(const std::string& path) {
+Engine load_engine_file(const std::string& path) { return load_any(path, ""); }
+
+std::string input_format_of(const std::string& path, const std::string& format) {
+    if (!format.empty()) return format;
+    return std::filesystem::path(path).extension() == ".fll" ? "fll" : "json";
+}
+
+Engine load_any(const std::string& path, const std::string& format) {
     const std::string text = read_input_file(path);
-    return load_engine_from_string(text, path == "-" ? "<stdin>" : path);
+    const std::string source = path == "-" ? "<stdin>" : path;
+    if (input_format_of(path, format) == "fll") return load_fll_from_string(text, source);
+    return load_engine_from_string(text, source);
+}
+
+void add_format_option(CLI::App& command, std::string& format) {
+    command
+        .add_option("--format", format,
+                    "Rule file format: json or fll (default: by extension, .fll is FLL, else JSON)")
+        ->type_name("FORMAT")
+        ->check(CLI::IsMember({"json", "fll"}));
+}
+
+void write_output_file(const std::string& text, const std::string& path) {
+    if (path.empty() || path == "-") {
+        std::cout << text;
+        return;
+    }
+    std::ofstream file(path, std::ios::binary | std::ios::trunc);
+    if (!file) throw UsageError(cat({"cannot write '", path, "': ", std::strerror(errno)}));
+    file << text;
+    file.close();
+    if (!file) throw UsageError(cat({"cannot write '", path, "': ", std::strerror(errno ? errno : EIO)}));
 }
 
 std::string join_input_names(const Engine& engine) {

@@ -37,6 +37,7 @@ Command add_check_command(CLI::App& parent);
 Command add_eval_command(CLI::App& parent);
 Command add_explain_command(CLI::App& parent);
 Command add_export_command(CLI::App& parent);
+Command add_convert_command(CLI::App& parent);
 
 /// How numbers are printed: `decimals` < 0 means "%.9g" (nine significant digits, enough for
 /// any output of a rule base), otherwise fixed-point with that many decimals, like
@@ -59,6 +60,20 @@ void add_decimals_option(CLI::App& command, NumberFormat& format);
 
 /// Reads and compiles a rule file; fuzzy::Error from the library passes through unchanged.
 [[nodiscard]] Engine load_engine_file(const std::string& path);
+
+/// The rule-file format to read `path` in: `format` when given ("json" or "fll"), otherwise
+/// by extension: ".fll" is fuzzylite's FLL, anything else (stdin too) the project's JSON.
+[[nodiscard]] std::string input_format_of(const std::string& path, const std::string& format);
+
+/// Reads and compiles a rule file in either format (see input_format_of); the one place that
+/// dispatches on the format, so every subcommand reads the same files.
+[[nodiscard]] Engine load_any(const std::string& path, const std::string& format);
+
+/// Adds the shared --format option (json|fll), which overrides the file's extension.
+void add_format_option(CLI::App& command, std::string& format);
+
+/// Writes `text` to `path`, or to stdout when `path` is empty or "-"; UsageError on failure.
+void write_output_file(const std::string& text, const std::string& path);
 
 /// Turns NAME=VALUE arguments into one value per engine input, in input order. Throws
 /// UsageError for a malformed argument, an unknown or repeated name, a value that is not a

@@ -17,6 +17,7 @@ namespace {
 
 struct EvalOptions {
     std::string engine_path;
+    std::string input_format;  ///< empty: by extension
     std::vector<std::string> assignments;
     std::string data_path;
     NumberFormat format;
@@ -151,7 +152,7 @@ Command add_eval_command(CLI::App& parent) {
     auto options = std::make_shared<EvalOptions>();
     CLI::App* command = parent.add_subcommand(
         "eval", "Evaluate the engine for NAME=VALUE inputs, or for each row of a data table");
-    command->add_option("engine", options->engine_path, "Rule file (JSON), or - for stdin")
+    command->add_option("engine", options->engine_path, "Rule file (JSON or FLL), or - for stdin")
         ->type_name("ENGINE.json")
         ->required();
     command->add_option("inputs", options->assignments, "One NAME=VALUE per input variable")
@@ -162,6 +163,7 @@ Command add_eval_command(CLI::App& parent) {
                      "- for stdin. Writes the inputs and outputs of each row")
         ->type_name("FILE");
     add_decimals_option(*command, options->format);
+    add_format_option(*command, options->input_format);
     return {command, [options] {
                 if (!options->data_path.empty() && !options->assignments.empty()) {
                     throw UsageError("give either NAME=VALUE inputs or --data, not both");
@@ -169,7 +171,7 @@ Command add_eval_command(CLI::App& parent) {
                 if (options->data_path == "-" && options->engine_path == "-") {
                     throw UsageError("the engine and --data cannot both be read from stdin");
                 }
-                const Engine engine = load_engine_file(options->engine_path);
+                const Engine engine = load_any(options->engine_path, options->input_format);
                 if (options->data_path.empty()) {
                     evaluate_once(engine, *options);
                 } else {

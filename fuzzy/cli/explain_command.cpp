@@ -8,14 +8,18 @@
 
 #include "cli_common.hpp"
 #include "fuzzy/engine.hpp"
+#include "fuzzy/plot/svg.hpp"
+#include "plot_command.hpp"
 
 namespace fuzzy::cli {
 namespace {
 
 struct ExplainOptions {
     std::string engine_path;
+    std::string input_format;  ///< empty: by extension
     std::vector<std::string> assignments;
     NumberFormat format;
+    std::string svg_path;  ///< empty: no picture
 };
 
 void print_explanation(std::ostream& out, const Engine& engine, const std::vector<double>& given,
@@ -59,16 +63,23 @@ Command add_explain_command(CLI::App& parent) {
     auto options = std::make_shared<ExplainOptions>();
     CLI::App* command = parent.add_subcommand(
         "explain", "Evaluate once and list the fired rules with their activation and contributions");
-    command->add_option("engine", options->engine_path, "Rule file (JSON), or - for stdin")
+    command->add_option("engine", options->engine_path, "Rule file (JSON or FLL), or - for stdin")
         ->type_name("ENGINE.json")
         ->required();
     command->add_option("inputs", options->assignments, "One NAME=VALUE per input variable")
         ->type_name("NAME=VALUE");
     add_decimals_option(*command, options->format);
+    add_format_option(*command, options->input_format);
+    command->add_option("--svg", options->svg_path, "Also write the inference as an SVG rule viewer")
+        ->type_name("FILE");
     return {command, [options] {
-                const Engine engine = load_engine_file(options->engine_path);
+                const Engine engine = load_any(options->engine_path, options->input_format);
                 const std::vector<double> inputs = parse_assignments(engine, options->assignments);
                 const Explanation explanation = engine.explain(inputs);
+                // Written first: if it fails, nothing has gone to standard output.
+                if (!options->svg_path.empty()) {
+                    write_text_file(options->svg_path, plot::plot_inference(engine, inputs));
+                }
                 print_explanation(std::cout, engine, inputs, explanation, options->format);
             }};
 }

@@ -17,6 +17,7 @@ namespace {
 
 struct ExportOptions {
     std::string engine_path;
+    std::string input_format;  ///< empty: by extension
     std::string format = "fll";
     std::string output_path;
 };
@@ -39,7 +40,7 @@ Command add_export_command(CLI::App& parent) {
     auto options = std::make_shared<ExportOptions>();
     CLI::App* command = parent.add_subcommand(
         "export", "Write the engine as fuzzylite FLL (for the fuzzylite tool) or as JSON");
-    command->add_option("engine", options->engine_path, "Rule file (JSON), or - for stdin")
+    command->add_option("engine", options->engine_path, "Rule file (JSON or FLL), or - for stdin")
         ->type_name("ENGINE.json")
         ->required();
     command->add_option("--to", options->format, "Output format (default: fll)")
@@ -47,8 +48,9 @@ Command add_export_command(CLI::App& parent) {
         ->check(CLI::IsMember({"fll", "json"}));
     command->add_option("-o,--output", options->output_path, "Write to FILE instead of stdout")
         ->type_name("FILE");
+    add_format_option(*command, options->input_format);
     return {command, [options] {
-                const Engine engine = load_engine_file(options->engine_path);
+                const Engine engine = load_any(options->engine_path, options->input_format);
                 // Build the whole text first so a failure never leaves a truncated file.
                 const std::string text = options->format == "json" ? to_json(engine) : to_fll(engine);
                 write_output(text, options->output_path);

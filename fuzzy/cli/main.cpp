@@ -1,4 +1,4 @@
-// The `fuzzy` command-line tool: check, evaluate, explain and export JSON rule bases.
+// The `fuzzy` command-line tool: check, evaluate, explain, export and plot JSON rule bases.
 //
 // Exit status: 0 on success, 2 on a usage or input error (one "fuzzy: ..." line on stderr),
 // 1 on an unexpected internal failure.
@@ -12,6 +12,7 @@
 
 #include "cli_common.hpp"
 #include "fuzzy/error.hpp"
+#include "plot_command.hpp"
 
 namespace {
 
@@ -23,13 +24,15 @@ int fail(const std::string& message, int status) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Check, evaluate, explain and export fuzzy rule bases (JSON).", "fuzzy"};
+    CLI::App app{"Check, evaluate, explain, export and convert fuzzy rule bases (JSON or FLL).", "fuzzy"};
     app.require_subcommand(1);
     const std::vector<fuzzy::cli::Command> commands = {
         fuzzy::cli::add_check_command(app),
         fuzzy::cli::add_eval_command(app),
         fuzzy::cli::add_explain_command(app),
         fuzzy::cli::add_export_command(app),
+        fuzzy::cli::add_convert_command(app),
+        fuzzy::cli::add_plot_command(app),
     };
 
     try {

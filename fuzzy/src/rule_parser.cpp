@@ -12,6 +12,11 @@
 namespace fuzzy {
 namespace {
 
+// Rule trees are walked recursively (printing, compiling, destroying), and "and"/"or" chains
+// nest one level per operator, so both bounds keep every walk far from the stack's end.
+constexpr std::size_t kMaxPropositions = 1024;  // per antecedent
+constexpr std::size_t kMaxParenthesisDepth = 64;
+
 struct Token {
     std::string text;
     std::size_t column = 0;  // 1-based
@@ -111,12 +116,20 @@ private:
     }
 
     std::unique_ptr<Expression> parse_primary() {
-        if (accept("(")) {
+        if (!at_end() && peek().text == "(") {
+            if (++depth_ > kMaxParenthesisDepth) {
+                fail(peek(), "at most " + std::to_string(kMaxParenthesisDepth) + " nested parentheses");
+            }
+            ++position_;
             auto inner = parse_disjunction();
             expect(")", "')'");
+            --depth_;
             return inner;
         }
         const Token& name = next("an input variable or '('");
+        if (++propositions_ > kMaxPropositions) {
+            fail(name, "at most " + std::to_string(kMaxPropositions) + " propositions in an antecedent");
+        }
         const auto variable = find_variable(inputs_, name.text);
         if (!variable) {
             if (find_variable(outputs_, name.text)) {
@@ -234,6 +247,8 @@ private:
     const std::string& text_;
     std::vector<Token> tokens_;
     std::size_t position_ = 0;
+    std::size_t depth_ = 0;         // parentheses open at the current position
+    std::size_t propositions_ = 0;  // in the antecedent so far
     const std::vector<InputVariable>& inputs_;
     const std::vector<OutputVariable>& outputs_;
 };

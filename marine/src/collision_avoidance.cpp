@@ -18,6 +18,8 @@ std::optional<Combination> combination_from_string(std::string_view name) noexce
     return std::nullopt;
 }
 
+// Settings by value, as declared in the header (plain settings structs); copied once.
+// cppcheck-suppress passedByValue
 CollisionAvoider::CollisionAvoider(fuzzy::Engine engine, CollisionAvoidanceSettings settings,
                                    std::size_t obstacle_count)
     : engine_(std::move(engine)), settings_(settings) {

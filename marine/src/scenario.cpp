@@ -209,6 +209,12 @@ Scenario parse_scenario(std::string_view text, std::string_view source_name,
         const auto pos = what.find("syntax error");
         throw ScenarioError(source, line_column(text, e.byte),
                             pos == std::string::npos ? what : what.substr(pos));
+    } catch (const json::exception& e) {
+        // Not a syntax error but still bad text: out_of_range.406 for a number such as 1e400
+        // that no double can hold. Without this it escaped as a nlohmann exception.
+        const std::string what = e.what();
+        const auto bracket = what.find("] ");
+        throw ScenarioError(source, "", bracket == std::string::npos ? what : what.substr(bracket + 2));
     }
     if (!root.is_object()) throw ScenarioError(source, "", "expected a JSON object at the top level");
     const Reader r(root, "", source);

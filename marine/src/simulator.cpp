@@ -51,6 +51,8 @@ SimulationResult simulate(const Scenario& sc, const RuleEngines& engines) {
     sum.obstacles.assign(sc.obstacles.size(), ObstacleSummary{});
     for (auto& o : sum.obstacles) o.min_distance_nm = std::numeric_limits<double>::infinity();
 
+    // Both headings start at the ship's own: no command yet.
+    // cppcheck-suppress duplicateAssignExpression
     double psi_d = ship.heading_rad, psi_tk = ship.heading_rad;
     TrackKeepingOutput tk;
     AvoidanceOutput av;

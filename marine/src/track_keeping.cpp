@@ -23,6 +23,8 @@ LegGeometry leg_geometry(const Eigen::Vector2d& start, const Eigen::Vector2d& en
     return g;
 }
 
+// Settings by value, as declared in the header (plain settings structs); copied once.
+// cppcheck-suppress passedByValue
 TrackKeeper::TrackKeeper(fuzzy::Engine engine, TrackKeepingSettings settings)
     : engine_(std::move(engine)), settings_(settings) {
     d_index_ = engine_.input_index("d");

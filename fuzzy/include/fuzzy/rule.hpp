@@ -55,6 +55,8 @@ struct RuleBlock {
 ///   conjunction := primary ("and" primary)*
 ///   primary     := "(" antecedent ")" | variable "is" hedge* term
 ///   consequent  := variable "is" hedge* term
+/// Limits, so that no rule can exhaust the stack: at most 64 nested parentheses and at most
+/// 1024 propositions in an antecedent.
 [[nodiscard]] Rule parse_rule(const std::string& text, const std::vector<InputVariable>& inputs,
                               const std::vector<OutputVariable>& outputs);
 

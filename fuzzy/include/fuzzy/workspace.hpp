@@ -26,14 +26,9 @@ private:
     std::vector<double> weight_sums_;      // one per output (Sugeno)
     std::vector<ActivatedTerm> activated_; // per-output segments (Mamdani)
     std::vector<std::size_t> activated_counts_;
-    // Grid path, per grid variable: the nonzero terms' cell offsets and degrees, how many
-    // there are, the odometer over them, and prefix degrees / cells along the odometer.
+    // Grid path, per grid variable: the nonzero terms' cell offsets and degrees.
     std::vector<std::size_t> active_offsets_;
     std::vector<double> active_degrees_;
-    std::vector<std::size_t> active_counts_;
-    std::vector<std::size_t> odometer_;
-    std::vector<double> prefix_degrees_;
-    std::vector<std::size_t> prefix_cells_;
 };
 
 }  // namespace fuzzy

@@ -258,10 +258,6 @@ Workspace Engine::make_workspace() const {
     workspace.activated_counts_.assign(plan.outputs.size(), 0);
     workspace.active_offsets_.assign(plan.inputs.size() * plan.max_terms_per_input, 0);
     workspace.active_degrees_.assign(plan.inputs.size() * plan.max_terms_per_input, 0.0);
-    workspace.active_counts_.assign(plan.inputs.size(), 0);
-    workspace.odometer_.assign(plan.inputs.size(), 0);
-    workspace.prefix_degrees_.assign(plan.inputs.size() + 1, 0.0);
-    workspace.prefix_cells_.assign(plan.inputs.size() + 1, 0);
     return workspace;
 }
 

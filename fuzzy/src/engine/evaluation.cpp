@@ -1,6 +1,7 @@
 #include "engine/evaluation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -105,6 +106,66 @@ struct AnyTNorm {
     double operator()(double a, double b) const noexcept { return function(a, b); }
 };
 
+// Visits the product of the nonzero terms of each grid variable, depth-first, as nested
+// loops that the compiler unrolls for a fixed depth. Every t-norm has 1 as identity, so the
+// degree starts at 1 and each level folds in its term.
+template <std::size_t Depth, class Conjunction, class Leaf>
+inline void nest(const std::size_t* offsets, const double* degrees, const std::size_t* counts,
+                 std::size_t width, std::size_t k, std::size_t cell, double degree,
+                 Conjunction conjunction, Leaf& leaf) noexcept {
+    const std::size_t base = k * width;
+    for (std::size_t j = 0; j < counts[k]; ++j) {
+        const std::size_t next_cell = cell + offsets[base + j];
+        const double next_degree = conjunction(degree, degrees[base + j]);
+        if constexpr (Depth == 1) {
+            leaf(next_cell, next_degree);
+        } else {
+            nest<Depth - 1>(offsets, degrees, counts, width, k + 1, next_cell, next_degree, conjunction, leaf);
+        }
+    }
+}
+
+// The same for any depth, with an odometer.
+template <class Conjunction, class Leaf>
+void odometer_visit(const std::size_t* offsets, const double* degrees, const std::size_t* counts,
+                    std::size_t width, std::size_t dimensions, Conjunction conjunction, Leaf& leaf) noexcept {
+    std::array<std::size_t, kMaxGridVariables> odometer{};
+    std::array<double, kMaxGridVariables + 1> prefix_degree;
+    std::array<std::size_t, kMaxGridVariables + 1> prefix_cell;
+    prefix_cell[0] = 0;
+    prefix_degree[0] = 1.0;
+    std::size_t changed = 0;
+    for (;;) {
+        for (std::size_t k = changed; k < dimensions; ++k) {
+            const std::size_t j = k * width + odometer[k];
+            prefix_cell[k + 1] = prefix_cell[k] + offsets[j];
+            prefix_degree[k + 1] = conjunction(prefix_degree[k], degrees[j]);
+        }
+        leaf(prefix_cell[dimensions], prefix_degree[dimensions]);
+        std::size_t k = dimensions;
+        while (k-- > 0) {
+            if (++odometer[k] < counts[k]) break;
+            odometer[k] = 0;
+        }
+        if (k == static_cast<std::size_t>(-1)) return;
+        changed = k;
+    }
+}
+
+template <class Conjunction, class Leaf>
+void visit_cells(const std::size_t* offsets, const double* degrees, const std::size_t* counts,
+                 std::size_t width, std::size_t dimensions, Conjunction conjunction, Leaf& leaf) noexcept {
+    switch (dimensions) {
+        case 1: return nest<1>(offsets, degrees, counts, width, 0, 0, 1.0, conjunction, leaf);
+        case 2: return nest<2>(offsets, degrees, counts, width, 0, 0, 1.0, conjunction, leaf);
+        case 3: return nest<3>(offsets, degrees, counts, width, 0, 0, 1.0, conjunction, leaf);
+        case 4: return nest<4>(offsets, degrees, counts, width, 0, 0, 1.0, conjunction, leaf);
+        case 5: return nest<5>(offsets, degrees, counts, width, 0, 0, 1.0, conjunction, leaf);
+        case 6: return nest<6>(offsets, degrees, counts, width, 0, 0, 1.0, conjunction, leaf);
+        default: return odometer_visit(offsets, degrees, counts, width, dimensions, conjunction, leaf);
+    }
+}
+
 }  // namespace
 
 void Evaluation::fire_fast(const Plan::Block& block, const Plan::CompiledRule& rule,
@@ -124,48 +185,47 @@ void Evaluation::run_grid(const Plan::Block& block, Conjunction conjunction) con
     const std::size_t width = plan.max_terms_per_input;
     std::size_t* offsets = workspace.active_offsets_.data();
     double* degrees = workspace.active_degrees_.data();
-    std::size_t* counts = workspace.active_counts_.data();
-    std::size_t* odometer = workspace.odometer_.data();
-    double* prefix_degree = workspace.prefix_degrees_.data();
-    std::size_t* prefix_cell = workspace.prefix_cells_.data();
+    // Per-variable counts on the stack (dimensions <= kMaxGridVariables), so that nothing the
+    // visit writes can alias what it reads.
+    std::array<std::size_t, kMaxGridVariables> counts;
     for (std::size_t k = 0; k < dimensions; ++k) {
         const Plan::Input& input = plan.inputs[grid.variables[k]];
+        const std::size_t stride = grid.strides[k];
         std::size_t count = 0;
         for (std::size_t t = input.term_begin; t < input.term_end; ++t) {
             const double membership = workspace.memberships_[t];
             if (membership > 0.0) {
-                offsets[k * width + count] = (t - input.term_begin) * grid.strides[k];
+                offsets[k * width + count] = (t - input.term_begin) * stride;
                 degrees[k * width + count] = membership;
                 ++count;
             }
         }
         if (count == 0) return;  // some input has no nonzero term: no rule of the block fires
         counts[k] = count;
-        odometer[k] = 0;
     }
-    // prefix_*[k + 1] combine digits 0..k; after a digit changes only the suffix is redone.
-    std::size_t changed = 0;
-    for (;;) {
-        for (std::size_t k = changed; k < dimensions; ++k) {
-            const std::size_t j = k * width + odometer[k];
-            prefix_cell[k + 1] = prefix_cell[k] + offsets[j];
-            prefix_degree[k + 1] = k == 0 ? degrees[j] : conjunction(prefix_degree[k], degrees[j]);
-        }
-        const std::size_t cell = prefix_cell[dimensions];
-        const double degree = prefix_degree[dimensions];
+    if (grid.sugeno_output >= 0) {
+        const double* cell_weights = grid.cell_weights.data();
+        const double* cell_values = grid.cell_values.data();
+        double weighted_sum = 0.0;
+        double weight_sum = 0.0;
+        auto leaf = [&](std::size_t cell, double degree) {
+            const double activation = cell_weights[cell] * degree;  // 0 for an empty cell
+            weighted_sum += activation * cell_values[cell];
+            weight_sum += activation;
+        };
+        visit_cells(offsets, degrees, counts.data(), width, dimensions, conjunction, leaf);
+        workspace.weighted_sums_[static_cast<std::size_t>(grid.sugeno_output)] += weighted_sum;
+        workspace.weight_sums_[static_cast<std::size_t>(grid.sugeno_output)] += weight_sum;
+        return;
+    }
+    auto leaf = [&](std::size_t cell, double degree) {
         for (std::uint32_t i = grid.cell_begin[cell]; i < grid.cell_begin[cell + 1]; ++i) {
             const Plan::CompiledRule& rule = plan.rules[block.rule_begin + grid.cell_rules[i]];
             const double activation = rule.weight * degree;
             if (activation > 0.0) fire_fast(block, rule, activation);
         }
-        std::size_t k = dimensions;
-        while (k-- > 0) {
-            if (++odometer[k] < counts[k]) break;
-            odometer[k] = 0;
-        }
-        if (k == static_cast<std::size_t>(-1)) return;
-        changed = k;
-    }
+    };
+    visit_cells(offsets, degrees, counts.data(), width, dimensions, conjunction, leaf);
 }
 
 void Evaluation::run_block(const Plan::Block& block) const noexcept {
@@ -177,8 +237,6 @@ void Evaluation::run_block(const Plan::Block& block) const noexcept {
         }
         return;
     }
-    workspace.prefix_cells_[0] = 0;
-    workspace.prefix_degrees_[0] = 1.0;
     // The two common t-norms inline; any other goes through its function pointer.
     if (block.conjunction == TNorm::minimum().function()) {
         run_grid(block, MinimumOp{});

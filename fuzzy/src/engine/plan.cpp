@@ -52,7 +52,7 @@ bool plain_conjunction(const Expression& expression, std::vector<const Propositi
     return plain_conjunction(*expression.left, out) && plain_conjunction(*expression.right, out);
 }
 
-std::optional<Plan::Grid> try_grid(const Plan& plan, const RuleBlock& block) {
+std::optional<Plan::Grid> try_grid(const Plan& plan, const RuleBlock& block, std::uint32_t rule_begin) {
     if (block.rules.size() < 2) return std::nullopt;
     Plan::Grid grid;
     std::vector<std::vector<std::uint32_t>> tuples;
@@ -75,6 +75,7 @@ std::optional<Plan::Grid> try_grid(const Plan& plan, const RuleBlock& block) {
         }
         tuples.push_back(std::move(tuple));
     }
+    if (grid.variables.size() > kMaxGridVariables) return std::nullopt;
     std::size_t cells = 1;
     grid.strides.assign(grid.variables.size(), 0);
     for (std::size_t k = grid.variables.size(); k-- > 0;) {
@@ -97,6 +98,21 @@ std::optional<Plan::Grid> try_grid(const Plan& plan, const RuleBlock& block) {
     std::vector<std::uint32_t> fill(counts.begin(), counts.end() - 1);
     for (std::size_t r = 0; r < tuples.size(); ++r) {
         grid.cell_rules[fill[cell_of[r]]++] = to_u32(r);  // rule order kept within a cell
+    }
+    const Plan::CompiledRule& first = plan.rules[rule_begin];
+    bool sugeno = first.simple_output >= 0;
+    for (std::size_t r = 0; r < tuples.size() && sugeno; ++r) {
+        sugeno = plan.rules[rule_begin + r].simple_output == first.simple_output;
+    }
+    for (std::size_t c = 0; c < cells && sugeno; ++c) sugeno = grid.cell_begin[c + 1] - grid.cell_begin[c] <= 1;
+    if (sugeno) {
+        grid.sugeno_output = first.simple_output;
+        grid.cell_weights.assign(cells, 0.0);
+        grid.cell_values.assign(cells, 0.0);
+        for (std::size_t r = 0; r < tuples.size(); ++r) {
+            grid.cell_weights[cell_of[r]] = plan.rules[rule_begin + r].weight;
+            grid.cell_values[cell_of[r]] = plan.rules[rule_begin + r].simple_value;
+        }
     }
     return grid;
 }
@@ -176,7 +192,7 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
             plan.rules.push_back(compiled_rule);
         }
         compiled.rule_end = to_u32(plan.rules.size());
-        compiled.grid = try_grid(plan, block);
+        compiled.grid = try_grid(plan, block, compiled.rule_begin);
         plan.blocks.push_back(std::move(compiled));
     }
     for (std::size_t o = 0; o < plan.outputs.size(); ++o) {

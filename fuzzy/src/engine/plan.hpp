@@ -63,6 +63,12 @@ struct Engine::Plan {
         std::vector<std::uint32_t> strides;    // cell = sum(term * stride)
         std::vector<std::uint32_t> cell_begin; // CSR offsets, size cells + 1
         std::vector<std::uint32_t> cell_rules; // rule indices
+        // The common MVFF case: every rule a one-Constant Sugeno rule for the same output, at
+        // most one rule per cell. Then a visit needs only the cell's weight (0 = no rule) and
+        // constant, and the sums stay in registers.
+        std::int32_t sugeno_output = -1;
+        std::vector<double> cell_weights;
+        std::vector<double> cell_values;
     };
     struct Block {
         Norm::Function conjunction = nullptr;
@@ -85,6 +91,10 @@ struct Engine::Plan {
     std::size_t activated_capacity = 0;
     std::size_t max_terms_per_input = 1;
 };
+
+/// Grids have at most this many variables (their odometer state lives on the stack); blocks
+/// over more inputs run the flat loop.
+inline constexpr std::size_t kMaxGridVariables = 16;
 
 /// Builds the plan; the rule blocks must already be parsed and validated.
 [[nodiscard]] Engine::Plan compile_plan(const EngineDefinition& definition,

@@ -168,8 +168,11 @@ std::string defuzzifier_line(const Defuzzifier& defuzzifier, const std::string& 
         // Our weighted outputs hold only Constant/Linear consequents; saying so spares
         // fuzzylite its Automatic guess (which would pick Tsukamoto for monotonic terms).
         text += " TakagiSugeno";
-    } else if (defuzzifier.resolution() > 0) {
-        text.append(" ").append(std::to_string(defuzzifier.resolution()));
+    } else {
+        // fuzzylite only samples: an exact (resolution 0) integral is written as our default
+        // sampling, the closest it can get; say nothing and it would use its own 100.
+        const int resolution = defuzzifier.resolution() > 0 ? defuzzifier.resolution() : kDefaultResolution;
+        text.append(" ").append(std::to_string(resolution));
     }
     return text;
 }

@@ -19,6 +19,9 @@ struct CourseControllerSettings {
 class CourseController {
 public:
     /// A controller with the given gains.
+    // Settings are plain structs taken by value, like every settings struct in the project; this
+    // one is copied once, at construction.
+    // cppcheck-suppress passedByValue
     explicit CourseController(CourseControllerSettings settings = {}) noexcept
         : settings_(settings) {}
 

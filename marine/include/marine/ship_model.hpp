@@ -52,6 +52,8 @@ using ShipVector = Eigen::Matrix<double, 5, 1>;
 class ShipModel {
 public:
     /// A model with the given parameters (the defaults by default).
+    // Plain parameters taken by value, like every settings struct; copied once, at construction.
+    // cppcheck-suppress passedByValue
     explicit ShipModel(ShipParameters parameters = {}) noexcept : parameters_(parameters) {}
 
     /// The parameters in use.

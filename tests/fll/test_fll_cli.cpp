@@ -1,0 +1,110 @@
+// The `fuzzy` tool on FLL files: format by extension or --format, and `fuzzy convert`.
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "../cli/test_support.hpp"
+
+namespace {
+
+using fuzzy::test::lines_of;
+using fuzzy::test::RunResult;
+
+const std::string kTrack = std::string(FUZZY_RULES_DIR) + "/track_keeping.json";
+
+RunResult fuzzy_tool(const std::vector<std::string>& args, const std::string& stdin_text = "") {
+    return fuzzy::test::run(FUZZY_CLI_PATH, args, stdin_text);
+}
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+const std::string kFll = R"(Engine: dimmer
+InputVariable: Ambient
+  range: 0 1
+  term: DARK Triangle 0 0.25 0.5
+  term: BRIGHT Triangle 0.5 0.75 1
+OutputVariable: Power
+  range: 0 1
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  term: LOW Constant 0.25
+  term: HIGH Constant 0.75
+RuleBlock:
+  rule: if Ambient is DARK then Power is HIGH
+  rule: if Ambient is BRIGHT then Power is LOW
+)";
+
+}  // namespace
+
+TEST_CASE("fll cli: check, eval, explain and export read .fll files", "[fll][cli]") {
+    const std::filesystem::path fll = fuzzy::test::temp_path("dimmer", ".fll");
+    fuzzy::test::write_file(fll, kFll);
+    const RunResult check = fuzzy_tool({"check", fll.string()});
+    INFO(check.err);
+    REQUIRE(check.status == 0);
+    CHECK(contains(check.out, "ok: 1 inputs, 1 outputs, 2 rules"));
+    const RunResult eval = fuzzy_tool({"eval", fll.string(), "Ambient=0.25"});
+    REQUIRE(eval.status == 0);
+    CHECK(eval.out == "Power = 0.75\n");
+    const RunResult explain = fuzzy_tool({"explain", fll.string(), "Ambient=0.25"});
+    REQUIRE(explain.status == 0);
+    CHECK(contains(explain.out, "if Ambient is DARK then Power is HIGH"));
+    const RunResult exported = fuzzy_tool({"export", fll.string(), "--to", "json"});
+    REQUIRE(exported.status == 0);
+    CHECK(contains(exported.out, "\"name\": \"Ambient\""));
+    // stdin has no extension: --format says what it is.
+    const RunResult piped = fuzzy_tool({"eval", "--format", "fll", "-", "Ambient=0.75"}, kFll);
+    REQUIRE(piped.status == 0);
+    CHECK(piped.out == "Power = 0.25\n");
+    std::filesystem::remove(fll);
+}
+
+TEST_CASE("fll cli: --format overrides the extension", "[fll][cli]") {
+    const std::filesystem::path txt = fuzzy::test::temp_path("dimmer", ".txt");
+    fuzzy::test::write_file(txt, kFll);
+    CHECK(fuzzy_tool({"check", txt.string()}).status == 2);  // read as JSON
+    CHECK(fuzzy_tool({"check", "--format", "fll", txt.string()}).status == 0);
+    const RunResult bad = fuzzy_tool({"check", "--format", "fcl", txt.string()});
+    CHECK(bad.status == 2);
+    CHECK(contains(bad.err, "--format"));
+    std::filesystem::remove(txt);
+}
+
+TEST_CASE("fll cli: convert JSON -> FLL -> JSON keeps the outputs", "[fll][cli][convert]") {
+    const std::filesystem::path fll = fuzzy::test::temp_path("track", ".fll");
+    const std::filesystem::path json = fuzzy::test::temp_path("track", ".json");
+    REQUIRE(fuzzy_tool({"convert", kTrack, fll.string()}).status == 0);
+    CHECK(fuzzy::test::read_file(fll).rfind("Engine: ", 0) == 0);
+    REQUIRE(fuzzy_tool({"convert", fll.string(), json.string()}).status == 0);
+    const RunResult summary = fuzzy_tool({"export", kTrack, "--to", "fll"});
+    REQUIRE(summary.status == 0);
+    const RunResult from_fll = fuzzy_tool({"export", fll.string(), "--to", "fll"});
+    REQUIRE(from_fll.status == 0);
+    const RunResult from_json = fuzzy_tool({"export", json.string(), "--to", "fll"});
+    REQUIRE(from_json.status == 0);
+    // The same engine written the same way, whichever way it travelled.
+    CHECK(from_fll.out == summary.out);
+    CHECK(from_json.out == summary.out);
+    std::filesystem::remove(fll);
+    std::filesystem::remove(json);
+}
+
+TEST_CASE("fll cli: convert to stdout needs --to, and errors name the FLL line", "[fll][cli][convert]") {
+    const RunResult no_format = fuzzy_tool({"convert", kTrack, "-"});
+    CHECK(no_format.status == 2);
+    CHECK(contains(no_format.err, "cannot tell the output format of '-'"));
+    const RunResult to_stdout = fuzzy_tool({"convert", kTrack, "-", "--to", "fll"});
+    CHECK(to_stdout.status == 0);
+    CHECK(to_stdout.out.rfind("Engine: ", 0) == 0);
+    const RunResult broken = fuzzy_tool({"convert", "--from", "fll", "-", "out.json"},
+                                        "Engine: x\nInputVariable: a\n  range: 0 1\n  term: t ZShape 0 1\n");
+    CHECK(broken.status == 2);
+    REQUIRE(lines_of(broken.err).size() == 1);
+    CHECK(contains(broken.err, "fuzzy: <stdin>:4:11: term type 'ZShape' is not supported yet"));
+    CHECK_FALSE(std::filesystem::exists("out.json"));
+}

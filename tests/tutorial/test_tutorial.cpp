@@ -1,0 +1,65 @@
+// docs/tutorial.md cannot rot: its console blocks are replayed against the built tools.
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "test_support.hpp"
+
+namespace {
+
+struct Step {
+    std::string command;   ///< without the "$ "
+    std::string expected;  ///< the lines printed under it, each ending in '\n'
+};
+
+// The "$ ..." lines of every ```console block, with the output lines that follow each.
+std::vector<Step> console_steps(const std::string& markdown) {
+    std::vector<Step> steps;
+    bool in_console = false;
+    for (const std::string& line : fuzzy::test::lines_of(markdown)) {
+        if (line.rfind("```", 0) == 0) {
+            in_console = !in_console && line == "```console";
+            continue;
+        }
+        if (!in_console) continue;
+        if (line.rfind("$ ", 0) == 0) {
+            steps.push_back({line.substr(2), ""});
+        } else if (!steps.empty()) {
+            steps.back().expected.append(line).append("\n");
+        }
+    }
+    return steps;
+}
+
+}  // namespace
+
+TEST_CASE("every console block of the tutorial prints what the tutorial shows", "[tutorial][docs]") {
+    namespace fs = std::filesystem;
+    const std::vector<Step> steps = console_steps(fuzzy::test::read_file(FUZZY_TUTORIAL_MD));
+    REQUIRE(steps.size() >= 7);
+
+    // A scratch copy of the tutorial's folder, with the tools where the tutorial expects them:
+    // `fuzzy` on the PATH and the C++ program at build/evaluate.
+    const fs::path work = fuzzy::test::temp_path("tutorial", "");
+    fs::create_directories(work / "build");
+    fs::copy_file(fs::path(FUZZY_TUTORIAL_DIR) / "heater.json", work / "heater.json");
+    fs::create_symlink(FUZZY_TUTORIAL_EVALUATE_PATH, work / "build" / "evaluate");
+    const fs::path bin = work / "bin";
+    fs::create_directories(bin);
+    fs::create_symlink(FUZZY_CLI_PATH, bin / "fuzzy");
+
+    for (const Step& step : steps) {
+        INFO("$ " << step.command);
+        const std::string script = "cd " + fuzzy::test::shell_quote(work.string()) + " && PATH=" +
+                                   fuzzy::test::shell_quote(bin.string()) + ":\"$PATH\" && export PATH && LC_ALL=C && " +
+                                   "export LC_ALL && { " + step.command + "\n} 2>&1";
+        const fuzzy::test::RunResult result = fuzzy::test::run("/bin/sh", {"-c", script});
+        CHECK(result.out == step.expected);
+    }
+    CHECK(fs::exists(work / "plots" / "index.html"));
+    CHECK(fs::exists(work / "explain.svg"));
+    fs::remove_all(work);
+}
