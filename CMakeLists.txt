@@ -24,6 +24,12 @@ include(GNUInstallDirs)
 function(fuzzy_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
                          $<$<BOOL:${FUZZY_WARNINGS_AS_ERRORS}>:-Werror>)
+  # GCC 12 reports -Wrestrict inside libstdc++ for `"literal" + std::string` at -O2/-O3, a
+  # known false positive (GCC bug 105329) in code that is fine; it is silenced for GCC 12 only.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
 endfunction()
 
 if(FUZZY_SANITIZE)
