@@ -178,6 +178,19 @@ void bench_ours(benchmark::State& state, const Case& c) {
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
+/// All kRows rows per iteration through Engine::evaluate_batch on state.range(0) threads;
+/// items are evaluations, so items_per_second compares directly with the single path.
+void bench_batch(benchmark::State& state, const Case& c) {
+    const auto threads = static_cast<unsigned>(state.range(0));
+    std::vector<double> outputs(kRows * c.output_count);
+    for (auto _ : state) {
+        c.ours.evaluate_batch(c.rows, outputs, threads);
+        benchmark::DoNotOptimize(outputs.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kRows));
+}
+
 #ifdef FUZZY_BENCH_WITH_FUZZYLITE
 void bench_fuzzylite(benchmark::State& state, Case& c) {
     std::size_t row = 0;
@@ -308,6 +321,12 @@ int main(int argc, char** argv) {
         Case* raw = c.get();
         benchmark::RegisterBenchmark((c->name + "/ours").c_str(),
                                      [raw](benchmark::State& state) { bench_ours(state, *raw); });
+        benchmark::RegisterBenchmark((c->name + "/ours_batch").c_str(),
+                                     [raw](benchmark::State& state) { bench_batch(state, *raw); })
+            ->ArgName("threads")
+            ->Arg(1)
+            ->Arg(2)
+            ->UseRealTime();
 #ifdef FUZZY_BENCH_WITH_FUZZYLITE
         benchmark::RegisterBenchmark(
             (c->name + "/fuzzylite").c_str(),

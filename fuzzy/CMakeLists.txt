@@ -1,4 +1,5 @@
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
 
 file(GLOB_RECURSE FUZZY_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 file(GLOB_RECURSE FUZZY_PUBLIC_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/include/fuzzy/*.hpp")
@@ -12,7 +13,7 @@ target_include_directories(fuzzy
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # nlohmann-json is an implementation detail (header-only, used in src/ only), so it is not part
 # of the installed interface and consumers need not have it.
-target_link_libraries(fuzzy PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+target_link_libraries(fuzzy PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> Threads::Threads)
 set_target_properties(fuzzy PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                       POSITION_INDEPENDENT_CODE ON EXPORT_NAME fuzzy)
 fuzzy_set_warnings(fuzzy)

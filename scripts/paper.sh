@@ -7,7 +7,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-paper-results}
 build="$root/build"
 "$root/scripts/setup-debian.sh"
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFUZZY_BUILD_BENCHMARKS=OFF >/dev/null
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j"$(nproc)" --target fuzzy_cli mvff
 for rules in "$root"/rules/track_keeping.json "$root"/rules/collision_avoidance*.json; do
   "$build/fuzzy/fuzzy" check "$rules"

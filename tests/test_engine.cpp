@@ -269,6 +269,27 @@ TEST_CASE("A loaded engine evaluates from many threads at once", "[engine][threa
     for (const auto& result : results) CHECK(result == expected);
 }
 
+TEST_CASE("Batch evaluation equals row-by-row evaluation on any number of threads", "[engine][batch]") {
+    const fuzzy::Engine engine = fuzzy::load_engine(kRules + "/track_keeping.json");
+    const auto rows = random_inputs(engine, 257, 5);
+    std::vector<double> inputs;
+    for (const auto& row : rows) inputs.insert(inputs.end(), row.begin(), row.end());
+    std::vector<double> expected;
+    for (const auto& row : rows) {
+        const auto out = engine.evaluate(row);
+        expected.insert(expected.end(), out.begin(), out.end());
+    }
+    for (unsigned threads : {0U, 1U, 2U, 3U, 1000U}) {
+        std::vector<double> outputs(rows.size() * 2, -1.0);
+        engine.evaluate_batch(inputs, outputs, threads);
+        CHECK(outputs == expected);
+    }
+    std::vector<double> wrong(3);
+    CHECK_THROWS_WITH(engine.evaluate_batch(inputs, wrong), Catch::Matchers::Contains("not whole rows"));
+    std::vector<double> none;
+    CHECK_NOTHROW(engine.evaluate_batch(none, none, 4));
+}
+
 TEST_CASE("to_json round-trips an engine", "[engine][json]") {
     for (const char* name : {"track_keeping.json", "collision_avoidance_paper.json"}) {
         const fuzzy::Engine engine = fuzzy::load_engine(kRules + "/" + name);

@@ -23,7 +23,9 @@ int fail(const std::string& message, int status) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// Only setup can throw outside the try below (CLI11 definition errors, bad_alloc); ending in
+// std::terminate with the exception's message is the right outcome for those.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     CLI::App app{"Check, evaluate, explain, export and convert fuzzy rule bases (JSON or FLL).", "fuzzy"};
     app.require_subcommand(1);
     const std::vector<fuzzy::cli::Command> commands = {

@@ -51,7 +51,9 @@ int paper_command(const std::filesystem::path& out, const std::filesystem::path&
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// Only setup can throw outside the command's try (CLI11 definition errors, bad_alloc); ending
+// in std::terminate with the exception's message is the right outcome for those.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     CLI::App app{"mvff: MVFF collision-avoiding navigation (track keeping + fuzzy collision "
                  "avoidance) for marine vehicles"};
     app.require_subcommand(1);

@@ -91,13 +91,23 @@ public:
     void evaluate(std::span<const double> inputs, std::span<double> outputs,
                   Workspace& workspace) const noexcept;
 
+    /// Evaluates many rows at once: `inputs` holds rows x inputs().size() values and `outputs`
+    /// rows x outputs().size() slots, both row-major (an Eigen matrix with Eigen::RowMajor
+    /// storage passes as `std::span(m.data(), m.size())`). With `threads` > 1 the rows are
+    /// split into that many contiguous chunks evaluated in parallel, each with its own
+    /// workspace; 0 means std::thread::hardware_concurrency(). Results equal row-by-row
+    /// evaluate() exactly. Throws `fuzzy::Error` if the spans do not hold whole rows of the
+    /// same count.
+    void evaluate_batch(std::span<const double> inputs, std::span<double> outputs,
+                        unsigned threads = 1) const;
+
     /// Convenience: allocates a workspace and the result.
     [[nodiscard]] std::vector<double> evaluate(std::span<const double> inputs) const;
 
     /// Convenience by name. Every input must be given; throws `fuzzy::Error` naming an
     /// unknown or missing input.
     [[nodiscard]] std::map<std::string, double, std::less<>> evaluate(
-        const std::map<std::string, double, std::less<>>& inputs) const;
+        const std::map<std::string, double, std::less<>>& by_name) const;
 
     /// Which rules fired, how strongly, and what each contributed to each output.
     [[nodiscard]] Explanation explain(std::span<const double> inputs) const;

@@ -88,7 +88,7 @@ std::optional<Plan::Grid> try_grid(const Plan& plan, const RuleBlock& block, std
     std::vector<std::size_t> cell_of(tuples.size());
     for (std::size_t r = 0; r < tuples.size(); ++r) {
         std::size_t cell = 0;
-        for (std::size_t k = 0; k < tuples[r].size(); ++k) cell += tuples[r][k] * grid.strides[k];
+        for (std::size_t k = 0; k < tuples[r].size(); ++k) cell += std::size_t{tuples[r][k]} * grid.strides[k];
         cell_of[r] = cell;
         ++counts[cell + 1];
     }

@@ -1,0 +1,42 @@
+#include <algorithm>
+#include <thread>
+#include <vector>
+
+#include "fuzzy/engine.hpp"
+#include "fuzzy/error.hpp"
+
+namespace fuzzy {
+
+void Engine::evaluate_batch(std::span<const double> inputs, std::span<double> outputs,
+                            unsigned threads) const {
+    const std::size_t input_width = this->inputs().size();
+    const std::size_t output_width = this->outputs().size();
+    const std::size_t rows = inputs.size() / input_width;
+    if (inputs.size() % input_width != 0 || outputs.size() != rows * output_width) {
+        throw Error(source(), "", "evaluate_batch: " + std::to_string(inputs.size()) + " inputs and " +
+                                      std::to_string(outputs.size()) + " outputs are not whole rows of " +
+                                      std::to_string(input_width) + " inputs and " +
+                                      std::to_string(output_width) + " outputs");
+    }
+    if (threads == 0) threads = std::max(1U, std::thread::hardware_concurrency());
+    const std::size_t chunks = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(rows, 1));
+    const auto run = [&](std::size_t chunk) {
+        Workspace workspace = make_workspace();
+        const std::size_t begin = rows * chunk / chunks;
+        const std::size_t end = rows * (chunk + 1) / chunks;
+        for (std::size_t r = begin; r < end; ++r) {
+            evaluate(inputs.subspan(r * input_width, input_width),
+                     outputs.subspan(r * output_width, output_width), workspace);
+        }
+    };
+    if (chunks == 1) {
+        run(0);
+        return;
+    }
+    std::vector<std::jthread> workers;
+    workers.reserve(chunks - 1);
+    for (std::size_t chunk = 1; chunk < chunks; ++chunk) workers.emplace_back(run, chunk);
+    run(0);
+}
+
+}  // namespace fuzzy
