@@ -15,6 +15,7 @@ option(FUZZY_BUILD_CLI "Build the fuzzy command-line tool" ON)
 option(FUZZY_BUILD_MARINE "Build the marine (MVFF) layer and the mvff tool" ${PROJECT_IS_TOP_LEVEL})
 option(FUZZY_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(FUZZY_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(FUZZY_BUILD_FUZZERS "Build the libFuzzer targets (clang only; use a separate build dir)" OFF)
 option(FUZZY_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(FUZZY_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
 

@@ -12,7 +12,7 @@ cd "$root"
 
 if [[ ! -f "$build/compile_commands.json" ]]; then
   # Configuring is enough: no generated sources, so nothing needs building first.
-  CXX=${CXX:-clang++} cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
+  CXX=${CXX:-$(command -v clang++-14 || command -v clang++ || echo c++)} cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
     -DFUZZY_BUILD_BENCHMARKS=OFF >/dev/null
 fi
 

@@ -12,6 +12,14 @@ target_compile_definitions(fuzzy_tests PRIVATE
   FUZZY_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 fuzzy_set_warnings(fuzzy_tests)
 catch_discover_tests(fuzzy_tests)
+# The hostile FLD files are fed to the real tool.
+if(TARGET fuzzy_cli)
+  target_compile_definitions(fuzzy_tests PRIVATE FUZZY_CLI_PATH="$<TARGET_FILE:fuzzy_cli>")
+  add_dependencies(fuzzy_tests fuzzy_cli)
+endif()
+if(FUZZY_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 # Further test groups own a folder each.
 foreach(group IN ITEMS cli marine consumer schema fll plot tutorial)

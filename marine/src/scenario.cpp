@@ -109,7 +109,7 @@ Eigen::Vector2d read_point(const json& v, const std::string& pointer, const std:
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
         throw ScenarioError(source, pointer, "expected a point [x, y] of two numbers (nm)");
     }
-    const Eigen::Vector2d p{v[0].get<double>(), v[1].get<double>()};
+    Eigen::Vector2d p{v[0].get<double>(), v[1].get<double>()};
     if (!p.allFinite()) throw ScenarioError(source, pointer, "expected finite coordinates");
     return p;
 }
@@ -185,7 +185,7 @@ std::filesystem::path resolve_rule_file(const std::filesystem::path& name,
     if (name.is_absolute()) return name;
     std::error_code ec;
     for (const auto& dir : rule_search_path(scenario_dir)) {
-        const auto candidate = dir / name;
+        auto candidate = dir / name;
         if (std::filesystem::is_regular_file(candidate, ec)) return candidate;
     }
     return scenario_dir.empty() ? name : scenario_dir / name;
@@ -193,7 +193,7 @@ std::filesystem::path resolve_rule_file(const std::filesystem::path& name,
 
 std::filesystem::path default_scenario_dir() {
     std::error_code ec;
-    const std::filesystem::path installed = MARINE_INSTALL_SCENARIO_DIR;
+    std::filesystem::path installed = MARINE_INSTALL_SCENARIO_DIR;
     if (!installed.empty() && std::filesystem::is_directory(installed, ec)) return installed;
     return MARINE_SOURCE_SCENARIO_DIR;
 }

@@ -23,7 +23,8 @@ ShipVector ShipModel::derivative(const ShipVector& s, double rudder_rad) const n
     return d;
 }
 
-double ShipModel::sway_nm_per_min(double r) const noexcept {
+double ShipModel::sway_nm_per_min(double yaw_rate_rad_per_min) const noexcept {
+    const double r = yaw_rate_rad_per_min;
     // The printed sway line v' = -g1 u - g2 v^3 grows without bound at constant u; the
     // algebraic law keeps the paper's g1 but ties the drift to the turn: v < 0 (to starboard)
     // in a port turn (r > 0) for g1 < 0, i.e. the hull slides out of the turn.

@@ -86,7 +86,7 @@ struct Scenario {
 [[nodiscard]] Scenario load_scenario(const std::filesystem::path& path);
 
 /// Same, from JSON text; `source_name` is used in messages and `base_dir` to resolve rules.
-[[nodiscard]] Scenario parse_scenario(std::string_view json, std::string_view source_name,
+[[nodiscard]] Scenario parse_scenario(std::string_view text, std::string_view source_name,
                                       const std::filesystem::path& base_dir = {});
 
 /// The folder holding the paper's scenario files: the installed one if present, else the
