@@ -216,6 +216,15 @@ TEST_CASE("Operators, hedges and weights", "[engine][rules]") {
     CHECK(out[1] == Approx(0.6));
     CHECK(out[2] == Approx(std::min(0.36, std::max(0.75, 0.5))));
     CHECK(out[3] == Approx(0.3));
+    // WeightedSum: each fired rule's share is its w z, so the shares add up to the output.
+    const fuzzy::Explanation e = engine.explain(std::vector<double>{0.6, 0.25});
+    double and_min = 0;
+    for (const auto& fired : e.fired) {
+        for (const auto& c : fired.contributions) {
+            if (c.output == 0) and_min += c.share;
+        }
+    }
+    CHECK(and_min == Approx(out[0]));
 }
 
 TEST_CASE("Evaluation by name", "[engine][api]") {

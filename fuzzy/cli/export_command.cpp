@@ -22,18 +22,6 @@ struct ExportOptions {
     std::string output_path;
 };
 
-void write_output(const std::string& text, const std::string& path) {
-    if (path.empty() || path == "-") {
-        std::cout << text;
-        return;
-    }
-    std::ofstream file(path, std::ios::binary | std::ios::trunc);
-    if (!file) throw UsageError(cat({"cannot write '", path, "': ", std::strerror(errno)}));
-    file << text;
-    file.close();
-    if (!file) throw UsageError(cat({"cannot write '", path, "': ", std::strerror(errno ? errno : EIO)}));
-}
-
 }  // namespace
 
 Command add_export_command(CLI::App& parent) {
@@ -53,7 +41,7 @@ Command add_export_command(CLI::App& parent) {
                 const Engine engine = load_any(options->engine_path, options->input_format);
                 // Build the whole text first so a failure never leaves a truncated file.
                 const std::string text = options->format == "json" ? to_json(engine) : to_fll(engine);
-                write_output(text, options->output_path);
+                write_output_file(text, options->output_path);
             }};
 }
 

@@ -83,10 +83,15 @@ Explanation Engine::explain(std::span<const double> inputs) const {
     for (FiredRule& fired : explanation.fired) {
         for (FiredRule::Contribution& contribution : fired.contributions) {
             const Plan::Output& output = plan.outputs[contribution.output];
-            const double total = output.weighted != nullptr
-                                     ? (output.weighted->type_name() == "WeightedSum" ? 1.0 : workspace.weight_sums_[contribution.output])
-                                     : total_area[contribution.output];
-            contribution.share = total > 0.0 ? contribution.share / total : 0.0;
+            if (output.weighted != nullptr) {
+                // The defuzzifier's own combination of this rule's w z with all weights: the
+                // shares then add up to the output for WeightedAverage and WeightedSum alike.
+                const double share = output.weighted->combine(contribution.share, workspace.weight_sums_[contribution.output]);
+                contribution.share = std::isnan(share) ? 0.0 : share;
+            } else {
+                const double total = total_area[contribution.output];
+                contribution.share = total > 0.0 ? contribution.share / total : 0.0;
+            }
         }
     }
     for (std::size_t o = 0; o < plan.outputs.size(); ++o) explanation.outputs[o] = evaluation.defuzzify(o);

@@ -194,8 +194,7 @@ std::vector<std::pair<std::size_t, std::string>> axis_terms(const TableAxis& axi
     return result;
 }
 
-void read_table(const JsonNode& node, EngineDefinition& definition, RuleBlockDefinition& block,
-                const std::string& block_pointer) {
+void read_table(const JsonNode& node, EngineDefinition& definition, RuleBlockDefinition& block) {
     node.expect_object({"rows", "columns", "output", "cells"});
     std::vector<bool> used(definition.inputs.size(), false);
     const TableAxis rows = read_axis(node.at("rows"), definition.inputs, used);
@@ -262,7 +261,6 @@ void read_table(const JsonNode& node, EngineDefinition& definition, RuleBlockDef
             block.rule_locations.push_back(cell.pointer());
         }
     }
-    (void)block_pointer;
 }
 
 RuleBlockDefinition read_block(const JsonNode& node, EngineDefinition& definition) {
@@ -296,7 +294,7 @@ RuleBlockDefinition read_block(const JsonNode& node, EngineDefinition& definitio
             block.rule_locations.push_back(rule.pointer());
         }
     }
-    if (node.has("table")) read_table(node.at("table"), definition, block, node.pointer());
+    if (node.has("table")) read_table(node.at("table"), definition, block);
     return block;
 }
 
