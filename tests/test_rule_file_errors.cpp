@@ -158,10 +158,10 @@ TEST_CASE("A term, defuzzifier or norm type that does not exist", "[errors][type
     CHECK_THAT(f.detail, Contains("unknown defuzzifier 'Centroyd' (known: Centroid, Bisector"));
     f = load_failure(engine(R"([{"name": "low", "type": "Ramp", "parameters": [0, 1]}])", R"(["if x is low then y is a"], "conjunction": "Min")"));
     CHECK(f.location == "/rule_blocks/0/conjunction");
-    CHECK(f.detail == "unknown t-norm 'Min' (known: Minimum, AlgebraicProduct)");
+    CHECK(f.detail == "unknown t-norm 'Min' (known: Minimum, AlgebraicProduct, BoundedDifference, DrasticProduct, EinsteinProduct, HamacherProduct, NilpotentMinimum)");
     f = load_failure(engine(R"([{"name": "low", "type": "Ramp", "parameters": [0, 1]}])", R"(["if x is low then y is a"])", "[0, 2]", R"(, "aggregation": "Max")"));
     CHECK(f.location == "/outputs/0/aggregation");
-    CHECK(f.detail == "unknown s-norm 'Max' (known: Maximum, AlgebraicSum)");
+    CHECK(f.detail == "unknown s-norm 'Max' (known: Maximum, AlgebraicSum, BoundedSum, DrasticSum, EinsteinSum, HamacherSum, NilpotentMaximum, NormalizedSum, UnboundedSum)");
 }
 
 TEST_CASE("Sugeno and Mamdani terms must match their defuzzifier", "[errors][types]") {

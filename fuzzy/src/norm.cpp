@@ -11,17 +11,47 @@ namespace {
 
 double minimum(double a, double b) noexcept { return std::min(a, b); }
 double algebraic_product(double a, double b) noexcept { return a * b; }
+double bounded_difference(double a, double b) noexcept { return std::max(0.0, a + b - 1.0); }
+double drastic_product(double a, double b) noexcept { return std::max(a, b) == 1.0 ? std::min(a, b) : 0.0; }
+double einstein_product(double a, double b) noexcept { return (a * b) / (2.0 - (a + b - a * b)); }
+double hamacher_product(double a, double b) noexcept {
+    return a + b == 0.0 ? 0.0 : (a * b) / (a + b - a * b);
+}
+double nilpotent_minimum(double a, double b) noexcept { return a + b > 1.0 ? std::min(a, b) : 0.0; }
+
 double maximum(double a, double b) noexcept { return std::max(a, b); }
 double algebraic_sum(double a, double b) noexcept { return a + b - a * b; }
+double bounded_sum(double a, double b) noexcept { return std::min(1.0, a + b); }
+double drastic_sum(double a, double b) noexcept { return std::min(a, b) == 0.0 ? std::max(a, b) : 1.0; }
+double einstein_sum(double a, double b) noexcept { return (a + b) / (1.0 + a * b); }
+double hamacher_sum(double a, double b) noexcept {
+    return a * b == 1.0 ? 1.0 : (a + b - 2.0 * a * b) / (1.0 - a * b);
+}
+double nilpotent_maximum(double a, double b) noexcept { return a + b < 1.0 ? std::max(a, b) : 1.0; }
+double normalized_sum(double a, double b) noexcept { return (a + b) / std::max(1.0, std::max(a, b)); }
+double unbounded_sum(double a, double b) noexcept { return a + b; }
 
 // Adding a norm: one function above and one line in a table below.
+// Formulas and names as in fuzzylite 6 (and, for the common ones, MATLAB).
 constexpr std::array kTNorms{
     TNorm{"Minimum", &minimum},
     TNorm{"AlgebraicProduct", &algebraic_product},
+    TNorm{"BoundedDifference", &bounded_difference},
+    TNorm{"DrasticProduct", &drastic_product},
+    TNorm{"EinsteinProduct", &einstein_product},
+    TNorm{"HamacherProduct", &hamacher_product},
+    TNorm{"NilpotentMinimum", &nilpotent_minimum},
 };
 constexpr std::array kSNorms{
     SNorm{"Maximum", &maximum},
     SNorm{"AlgebraicSum", &algebraic_sum},
+    SNorm{"BoundedSum", &bounded_sum},
+    SNorm{"DrasticSum", &drastic_sum},
+    SNorm{"EinsteinSum", &einstein_sum},
+    SNorm{"HamacherSum", &hamacher_sum},
+    SNorm{"NilpotentMaximum", &nilpotent_maximum},
+    SNorm{"NormalizedSum", &normalized_sum},
+    SNorm{"UnboundedSum", &unbounded_sum},
 };
 
 template <class Table>

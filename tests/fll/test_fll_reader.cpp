@@ -136,8 +136,8 @@ const Example kExamples[] = {
     {"mamdani/SimpleDimmerInverse", -1, "28:13", "term type 'Cosine' is not supported yet"},
     {"mamdani/octave/investment_portfolio", -1, "6:15", "term type 'ZShape' is not supported yet"},
     {"takagi-sugeno/approximation", -1, "22:18", "lock-previous: true (keep the previous output"},
-    {"takagi-sugeno/octave/sugeno_tip_calculator", -1, "49:16",
-     "t-norm 'EinsteinProduct' (conjunction) is not supported yet"},
+    {"takagi-sugeno/octave/sugeno_tip_calculator", -1, "53:101",
+     "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on"},
     // Also needs Tsukamoto inference (WeightedAverage Automatic on monotonic terms, line 14);
     // the first unsupported feature in file order is what the reader reports.
     {"tsukamoto/tsukamoto", -1, "39:11", "term type 'ZShape' is not supported yet"},
@@ -425,7 +425,7 @@ TEST_CASE("fll: malformed files give errors naming the line", "[fll][errors]") {
         {7, "  colour: red", "7:3", "unknown key 'colour' in InputVariable 'x' (expected one of: description, enabled, range, lock-range, term)"},
         {3, "  enabled: false", "3:12", "disabled variables (enabled: false) are not supported yet; remove the variable or enable it"},
         {5, "  range: 0 2", "5:3", "'range' given twice (first at line 4)"},
-        {12, "  aggregation: EinsteinSum", "12:16", "s-norm 'EinsteinSum' (aggregation) is not supported yet (supported: Maximum, AlgebraicSum, or none)"},
+        {24, "  rule: if x is low then y is very high and y is low", "24:41", "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on to the next consequent and this library does not, so the rule is not supported (write one rule per hedged consequent)"},
         {12, "  aggregation: Maximal", "12:16", "unknown s-norm 'Maximal' for 'aggregation' (fuzzylite's s-norms: Maximum, AlgebraicSum, BoundedSum, DrasticSum, EinsteinSum, HamacherSum, NilpotentMaximum, NormalizedSum, UnboundedSum, or none)"},
         {12, "  aggregation: none", "line 12", "output 'y' uses Centroid, which needs an aggregation s-norm (e.g. 'aggregation: Maximum'); none is only for weighted defuzzifiers"},
         {13, "  defuzzifier: Centroid many", "13:25", "expected a positive integer resolution after Centroid, got 'many'"},
@@ -436,7 +436,7 @@ TEST_CASE("fll: malformed files give errors naming the line", "[fll][errors]") {
         {14, "  default: none", "14:12", "expected a number for 'default' (a number or nan), got 'none'"},
         {15, "  lock-previous: true", "15:18", "lock-previous: true (keep the previous output when no rule fires) is not supported yet; use false, or set 'default'"},
         {19, "  enabled: false", "19:12", "disabled rule blocks (enabled: false) are not supported yet; remove the block or enable it"},
-        {20, "  conjunction: HamacherProduct", "20:16", "t-norm 'HamacherProduct' (conjunction) is not supported yet (supported: Minimum, AlgebraicProduct, or none)"},
+        {20, "  conjunction: HamacherProd", "20:16", "unknown t-norm 'HamacherProd' for 'conjunction' (fuzzylite's t-norms: Minimum, AlgebraicProduct, BoundedDifference, DrasticProduct, EinsteinProduct, HamacherProduct, NilpotentMinimum, or none)"},
         {22, "  implication: none", "24:26", "output 'y' is Mamdani (Centroid) but the rule block has no implication (implication: none)"},
         {23, "  activation: Highest 2", "23:15", "activation 'Highest' is not supported yet (supported: General, or none)"},
         {24, "  rule: if x is any then y is high", "24:17", "the hedge 'any' is not supported yet"},

@@ -745,6 +745,7 @@ private:
             words = split(spaced, rule.column);
         }
         bool consequent = false;
+        bool hedged_consequent = false;
         for (std::size_t w = 0; w < words.size(); ++w) {
             const Token& word = words[w];
             if (word.text == "then") {
@@ -752,6 +753,16 @@ private:
                 continue;
             }
             if (word.text == "with") break;
+            // fuzzylite 6 applies a consequent's hedges to a running degree that the following
+            // consequents then inherit; this library hedges each consequent on its own. Rather
+            // than load such a rule with another meaning, refuse it.
+            if (consequent && is_hedge_word(word.text) && w > 0 && words[w - 1].text == "is") hedged_consequent = true;
+            if (consequent && hedged_consequent && word.text == "and") {
+                fail(rule.line, word.column,
+                     "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged "
+                     "degree on to the next consequent and this library does not, so the rule is not "
+                     "supported (write one rule per hedged consequent)");
+            }
             if (!consequent) {
                 if (word.text == "and" && !block.conjunction) {
                     fail(rule.line, word.column,

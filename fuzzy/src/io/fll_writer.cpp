@@ -73,9 +73,9 @@ std::string fuzzylite_name(std::string_view ours, std::span<const std::string_vi
 constexpr std::array<std::string_view, 7> kTNorms = {
     "Minimum",         "AlgebraicProduct", "BoundedDifference", "DrasticProduct",
     "EinsteinProduct", "HamacherProduct",  "NilpotentMinimum"};
-constexpr std::array<std::string_view, 8> kSNorms = {
-    "Maximum",     "AlgebraicSum", "BoundedSum",        "DrasticSum",
-    "EinsteinSum", "HamacherSum",  "NilpotentMaximum",  "NormalizedSum"};
+constexpr std::array<std::string_view, 9> kSNorms = {
+    "Maximum",     "AlgebraicSum", "BoundedSum",       "DrasticSum",   "EinsteinSum",
+    "HamacherSum", "NilpotentMaximum", "NormalizedSum", "UnboundedSum"};
 constexpr std::array<std::string_view, 7> kDefuzzifiers = {
     "Centroid",         "Bisector",        "MeanOfMaximum",  "SmallestOfMaximum",
     "LargestOfMaximum", "WeightedAverage", "WeightedSum"};
