@@ -21,6 +21,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/norm.hpp"
 #include "fuzzy/term.hpp"
+#include "io/fuzzylite_names.hpp"
 
 namespace fuzzy {
 namespace {
@@ -31,12 +32,8 @@ namespace {
 
 // fuzzylite's class names, so that a name fuzzylite knows but we lack gets "not supported
 // yet" rather than "unknown". What we support is whatever our registries accept.
-constexpr std::array<std::string_view, 7> kFuzzyliteTNorms = {
-    "Minimum",         "AlgebraicProduct", "BoundedDifference", "DrasticProduct",
-    "EinsteinProduct", "HamacherProduct",  "NilpotentMinimum"};
-constexpr std::array<std::string_view, 9> kFuzzyliteSNorms = {
-    "Maximum",     "AlgebraicSum",     "BoundedSum",    "DrasticSum",  "EinsteinSum",
-    "HamacherSum", "NilpotentMaximum", "NormalizedSum", "UnboundedSum"};
+using detail::kFuzzyliteSNorms;
+using detail::kFuzzyliteTNorms;
 constexpr std::array<std::string_view, 6> kFuzzyliteActivations = {
     "First", "Last", "Highest", "Lowest", "Proportional", "Threshold"};
 constexpr std::array<std::string_view, 5> kIntegralDefuzzifiers = {

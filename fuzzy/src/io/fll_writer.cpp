@@ -17,6 +17,7 @@
 #include "fuzzy/rule.hpp"
 #include "fuzzy/term.hpp"
 #include "fuzzy/variable.hpp"
+#include "io/fuzzylite_names.hpp"
 
 namespace fuzzy {
 namespace {
@@ -70,12 +71,8 @@ std::string fuzzylite_name(std::string_view ours, std::span<const std::string_vi
     throw Error(source, "", std::move(detail));
 }
 
-constexpr std::array<std::string_view, 7> kTNorms = {
-    "Minimum",         "AlgebraicProduct", "BoundedDifference", "DrasticProduct",
-    "EinsteinProduct", "HamacherProduct",  "NilpotentMinimum"};
-constexpr std::array<std::string_view, 9> kSNorms = {
-    "Maximum",     "AlgebraicSum", "BoundedSum",       "DrasticSum",   "EinsteinSum",
-    "HamacherSum", "NilpotentMaximum", "NormalizedSum", "UnboundedSum"};
+constexpr const auto& kTNorms = detail::kFuzzyliteTNorms;
+constexpr const auto& kSNorms = detail::kFuzzyliteSNorms;
 constexpr std::array<std::string_view, 7> kDefuzzifiers = {
     "Centroid",         "Bisector",        "MeanOfMaximum",  "SmallestOfMaximum",
     "LargestOfMaximum", "WeightedAverage", "WeightedSum"};
