@@ -1,6 +1,6 @@
 # Tests of the FCL reader and writer: fuzzylite's FCL twins of its examples replayed on their
 # .fld tables and against our reading of the FLL twins, round trips, and malformed files.
-add_executable(fuzzy_fcl_tests test_fcl_reader.cpp)
+add_executable(fuzzy_fcl_tests test_fcl_reader.cpp test_fcl_cli.cpp)
 target_link_libraries(fuzzy_fcl_tests PRIVATE fuzzy::fuzzy fuzzy_test_main)
 find_path(FUZZY_FCL_EXAMPLES_DIR hybrid/tipper.fcl
           PATHS /usr/share/doc/fuzzylite/examples /usr/local/share/doc/fuzzylite/examples
