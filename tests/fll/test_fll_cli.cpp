@@ -69,7 +69,7 @@ TEST_CASE("fll cli: --format overrides the extension", "[fll][cli]") {
     fuzzy::test::write_file(txt, kFll);
     CHECK(fuzzy_tool({"check", txt.string()}).status == 2);  // read as JSON
     CHECK(fuzzy_tool({"check", "--format", "fll", txt.string()}).status == 0);
-    const RunResult bad = fuzzy_tool({"check", "--format", "fcl", txt.string()});
+    const RunResult bad = fuzzy_tool({"check", "--format", "xml", txt.string()});
     CHECK(bad.status == 2);
     CHECK(contains(bad.err, "--format"));
     std::filesystem::remove(txt);

@@ -200,18 +200,16 @@ public:
         if (is_word_start(c) || is_digit(c) || (c == '.' && is_digit(d)) || signed_start) {
             token.kind = Token::Kind::word;
             std::size_t end = pos_ + (signed_start ? 1 : 0);
+            const bool numeric = is_digit(text_[pos_ + (signed_start ? 1 : 0)]);
             while (end < text_.size()) {
                 const char e = text_[end];
-                if (is_word_char(e)) {
-                    ++end;
-                } else if (e == '.' && !(end + 1 < text_.size() && text_[end + 1] == '.')) {
-                    ++end;  // 0.5 or a fuzzylite name with dots, but not the range's ".."
-                } else if ((e == '+' || e == '-') && (text_[end - 1] == 'e' || text_[end - 1] == 'E') &&
-                           is_digit(text_[pos_ + (signed_start ? 1 : 0)])) {
-                    ++end;  // an exponent's sign
-                } else {
-                    break;
-                }
+                // A dot belongs to 0.5 or to a fuzzylite name, but not to the range's "..";
+                // a sign after e/E is a number's exponent.
+                const bool dot = e == '.' && !(end + 1 < text_.size() && text_[end + 1] == '.');
+                const bool exponent_sign =
+                    numeric && (e == '+' || e == '-') && (text_[end - 1] == 'e' || text_[end - 1] == 'E');
+                if (!is_word_char(e) && !dot && !exponent_sign) break;
+                ++end;
             }
             token.text = std::string(text_.substr(pos_, end - pos_));
             advance(end - pos_);

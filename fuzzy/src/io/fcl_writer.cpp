@@ -124,7 +124,7 @@ void write_terms(std::string& out, const std::vector<NamedTerm>& terms, const st
 }
 
 std::string method(const Defuzzifier& defuzzifier, const std::string& name, const std::string& source) {
-    const std::string fcl = keyword(kMethods, defuzzifier.type_name(), "defuzzifier", source);
+    std::string fcl = keyword(kMethods, defuzzifier.type_name(), "defuzzifier", source);
     if (!defuzzifier.is_weighted() && defuzzifier.resolution() != kFuzzyliteDefaultResolution) {
         const std::string resolution =
             defuzzifier.resolution() == 0 ? "exact integration (resolution 0)"
