@@ -22,7 +22,7 @@ if(FUZZY_BUILD_FUZZERS)
 endif()
 
 # Further test groups own a folder each.
-foreach(group IN ITEMS cli marine consumer schema fll plot tutorial)
+foreach(group IN ITEMS cli marine consumer schema fll fis plot tutorial)
   if(group STREQUAL "marine" AND NOT TARGET fuzzy::marine)
     continue()  # FUZZY_BUILD_MARINE is OFF
   endif()

@@ -11,6 +11,7 @@
 #include <iterator>
 #include <system_error>
 
+#include "fuzzy/io/fis_reader.hpp"
 #include "fuzzy/io/fll_reader.hpp"
 #include "fuzzy/io/json_loader.hpp"
 
@@ -74,22 +75,27 @@ Engine load_engine_file(const std::string& path) { return load_any(path, ""); }
 
 std::string input_format_of(const std::string& path, const std::string& format) {
     if (!format.empty()) return format;
-    return std::filesystem::path(path).extension() == ".fll" ? "fll" : "json";
+    const std::filesystem::path extension = std::filesystem::path(path).extension();
+    if (extension == ".fll") return "fll";
+    if (extension == ".fis") return "fis";
+    return "json";
 }
 
 Engine load_any(const std::string& path, const std::string& format) {
     const std::string text = read_input_file(path);
     const std::string source = path == "-" ? "<stdin>" : path;
-    if (input_format_of(path, format) == "fll") return load_fll_from_string(text, source);
+    const std::string chosen = input_format_of(path, format);
+    if (chosen == "fll") return load_fll_from_string(text, source);
+    if (chosen == "fis") return load_fis_from_string(text, source);
     return load_engine_from_string(text, source);
 }
 
 void add_format_option(CLI::App& command, std::string& format) {
     command
         .add_option("--format", format,
-                    "Rule file format: json or fll (default: by extension, .fll is FLL, else JSON)")
+                    "Rule file format: json, fll or fis (default: by extension, .fll is FLL, .fis is FIS, else JSON)")
         ->type_name("FORMAT")
-        ->check(CLI::IsMember({"json", "fll"}));
+        ->check(CLI::IsMember({"json", "fll", "fis"}));
 }
 
 void write_output_file(const std::string& text, const std::string& path) {

@@ -61,15 +61,16 @@ void add_decimals_option(CLI::App& command, NumberFormat& format);
 /// Reads and compiles a rule file; fuzzy::Error from the library passes through unchanged.
 [[nodiscard]] Engine load_engine_file(const std::string& path);
 
-/// The rule-file format to read `path` in: `format` when given ("json" or "fll"), otherwise
-/// by extension: ".fll" is fuzzylite's FLL, anything else (stdin too) the project's JSON.
+/// The rule-file format to read `path` in: `format` when given ("json", "fll" or "fis"),
+/// otherwise by extension: ".fll" is fuzzylite's FLL, ".fis" MATLAB's FIS, anything else
+/// (stdin too) the project's JSON.
 [[nodiscard]] std::string input_format_of(const std::string& path, const std::string& format);
 
 /// Reads and compiles a rule file in either format (see input_format_of); the one place that
 /// dispatches on the format, so every subcommand reads the same files.
 [[nodiscard]] Engine load_any(const std::string& path, const std::string& format);
 
-/// Adds the shared --format option (json|fll), which overrides the file's extension.
+/// Adds the shared --format option (json|fll|fis), which overrides the file's extension.
 void add_format_option(CLI::App& command, std::string& format);
 
 /// Writes `text` to `path`, or to stdout when `path` is empty or "-"; UsageError on failure.

@@ -1,4 +1,4 @@
-// fuzzy convert IN OUT [--from json|fll] [--to json|fll]: rewrites a rule base in the other
+// fuzzy convert IN OUT [--from json|fll|fis] [--to json|fll|fis]: rewrites a rule base in the other
 // format (or the same one, normalised). Formats default to the files' extensions.
 
 #include <filesystem>
@@ -7,6 +7,7 @@
 
 #include "cli_common.hpp"
 #include "fuzzy/engine.hpp"
+#include "fuzzy/io/fis_writer.hpp"
 #include "fuzzy/io/fll_writer.hpp"
 #include "fuzzy/io/json_loader.hpp"
 
@@ -25,9 +26,10 @@ std::string output_format_of(const ConvertOptions& options) {
     if (!options.to.empty()) return options.to;
     const std::filesystem::path extension = std::filesystem::path(options.output_path).extension();
     if (extension == ".fll") return "fll";
+    if (extension == ".fis") return "fis";
     if (extension == ".json") return "json";
     throw UsageError(cat({"cannot tell the output format of '", options.output_path,
-                          "' (expected a .json or .fll file, or --to json|fll)"}));
+                          "' (expected a .json, .fll or .fis file, or --to json|fll|fis)"}));
 }
 
 }  // namespace
@@ -35,25 +37,25 @@ std::string output_format_of(const ConvertOptions& options) {
 Command add_convert_command(CLI::App& parent) {
     auto options = std::make_shared<ConvertOptions>();
     CLI::App* command = parent.add_subcommand(
-        "convert", "Convert a rule base between the project's JSON and fuzzylite's FLL");
-    command->add_option("input", options->input_path, "Rule file (JSON or FLL), or - for stdin")
+        "convert", "Convert a rule base between the project's JSON, fuzzylite's FLL and MATLAB's FIS");
+    command->add_option("input", options->input_path, "Rule file (JSON, FLL or FIS), or - for stdin")
         ->type_name("IN")
         ->required();
     command->add_option("output", options->output_path, "File to write, or - for stdout")
         ->type_name("OUT")
         ->required();
-    command->add_option("--from", options->from, "Input format (default: by extension, .fll is FLL, else JSON)")
+    command->add_option("--from", options->from, "Input format (default: by extension, .fll is FLL, .fis is FIS, else JSON)")
         ->type_name("FORMAT")
-        ->check(CLI::IsMember({"json", "fll"}));
+        ->check(CLI::IsMember({"json", "fll", "fis"}));
     command->add_option("--to", options->to, "Output format (default: by the output's extension)")
         ->type_name("FORMAT")
-        ->check(CLI::IsMember({"json", "fll"}));
+        ->check(CLI::IsMember({"json", "fll", "fis"}));
     return {command, [options] {
                 // Decided before reading, so a usage error never costs a parse.
                 const std::string to = output_format_of(*options);
                 const Engine engine = load_any(options->input_path, options->from);
                 // Built whole before writing so a failure never leaves a truncated file.
-                const std::string text = to == "fll" ? to_fll(engine) : to_json(engine);
+                const std::string text = to == "fll" ? to_fll(engine) : to == "fis" ? to_fis(engine) : to_json(engine);
                 write_output_file(text, options->output_path);
             }};
 }

@@ -1,4 +1,4 @@
-// fuzzy export ENGINE.json [--to fll|json] [-o FILE]
+// fuzzy export ENGINE.json [--to fll|json|fis] [-o FILE]
 
 #include <cerrno>
 #include <cstring>
@@ -9,6 +9,7 @@
 
 #include "cli_common.hpp"
 #include "fuzzy/engine.hpp"
+#include "fuzzy/io/fis_writer.hpp"
 #include "fuzzy/io/fll_writer.hpp"
 #include "fuzzy/io/json_loader.hpp"
 
@@ -27,20 +28,22 @@ struct ExportOptions {
 Command add_export_command(CLI::App& parent) {
     auto options = std::make_shared<ExportOptions>();
     CLI::App* command = parent.add_subcommand(
-        "export", "Write the engine as fuzzylite FLL (for the fuzzylite tool) or as JSON");
-    command->add_option("engine", options->engine_path, "Rule file (JSON or FLL), or - for stdin")
+        "export", "Write the engine as fuzzylite FLL (for the fuzzylite tool), MATLAB FIS or JSON");
+    command->add_option("engine", options->engine_path, "Rule file (JSON, FLL or FIS), or - for stdin")
         ->type_name("ENGINE.json")
         ->required();
     command->add_option("--to", options->format, "Output format (default: fll)")
         ->type_name("FORMAT")
-        ->check(CLI::IsMember({"fll", "json"}));
+        ->check(CLI::IsMember({"fll", "json", "fis"}));
     command->add_option("-o,--output", options->output_path, "Write to FILE instead of stdout")
         ->type_name("FILE");
     add_format_option(*command, options->input_format);
     return {command, [options] {
                 const Engine engine = load_any(options->engine_path, options->input_format);
                 // Build the whole text first so a failure never leaves a truncated file.
-                const std::string text = options->format == "json" ? to_json(engine) : to_fll(engine);
+                const std::string text = options->format == "json"  ? to_json(engine)
+                                         : options->format == "fis" ? to_fis(engine)
+                                                                    : to_fll(engine);
                 write_output_file(text, options->output_path);
             }};
 }

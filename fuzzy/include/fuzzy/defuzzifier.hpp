@@ -9,6 +9,15 @@
 
 namespace fuzzy {
 
+/// Where a sampling defuzzifier evaluates the aggregated set over [min, max] with N samples.
+enum class Sampling {
+    /// x_i = min + (i + 0.5)(max - min)/N, each sample weighing the same: fuzzylite's way.
+    midpoints,
+    /// x_i = min + i (max - min)/(N - 1), integrated by the trapezoid rule: MATLAB's and
+    /// Octave's way (`linspace(min, max, N)` and `trapz`).
+    endpoints,
+};
+
 /// Turns an aggregated fuzzy set (Mamdani) or a set of weighted crisp values (Sugeno) into
 /// one crisp number.
 class Defuzzifier {
@@ -25,6 +34,8 @@ public:
     /// Number of samples for integrating defuzzifiers; 0 for exact integration and for the
     /// weighted (Sugeno) ones.
     [[nodiscard]] virtual int resolution() const noexcept { return 0; }
+    /// Where the samples lie when sampling (midpoints unless built with endpoints).
+    [[nodiscard]] virtual Sampling sampling() const noexcept { return Sampling::midpoints; }
 
     /// Mamdani: the crisp value of `output` over [minimum, maximum]. NaN when the set is empty.
     [[nodiscard]] virtual double defuzzify(const FuzzyOutput& output, double minimum,
@@ -48,6 +59,11 @@ public:
 /// IntegralDefuzzifier). Throws `fuzzy::Error` listing the known names.
 [[nodiscard]] std::shared_ptr<const Defuzzifier> make_defuzzifier(std::string_view type,
                                                                   int resolution);
+/// Same, with the sample placement of the integrating ones. Endpoints sampling needs a
+/// resolution of at least 2 (it is a sampling mode, so it never integrates exactly).
+[[nodiscard]] std::shared_ptr<const Defuzzifier> make_defuzzifier(std::string_view type,
+                                                                  int resolution,
+                                                                  Sampling sampling);
 [[nodiscard]] std::vector<std::string_view> defuzzifier_names();
 
 /// The sample count used when sampling is needed and none is given (fuzzylite's default is

@@ -10,17 +10,22 @@ double Bisector::defuzzify(const FuzzyOutput& output, double minimum, double max
     double x = 0.0;
     if (exact() && detail::exact_bisector(output, minimum, maximum, x)) return x;
     const int n = samples();
-    const double dx = (maximum - minimum) / n;
+    const bool endpoints = sampling() == Sampling::endpoints;
+    const double dx = endpoints ? (maximum - minimum) / (n - 1) : (maximum - minimum) / n;
     // Two passes instead of a stored array: evaluation must not allocate.
     double area = 0.0;
-    for (int i = 0; i < n; ++i) area += output.membership(minimum + (i + 0.5) * dx);
+    for (int i = 0; i < n; ++i) area += sample_weight(i) * output.membership(sample_x(i, minimum, maximum));
     if (!(area > 0.0)) return std::numeric_limits<double>::quiet_NaN();
     const double half = 0.5 * area;
     double cumulative = 0.0;
     for (int i = 0; i < n; ++i) {
-        const double y = output.membership(minimum + (i + 0.5) * dx);
+        // Sample i stands for the cell around it: [x_i - dx/2, x_i + dx/2] clipped to the range
+        // for endpoints (so the end cells are half wide), [x_i - dx/2, x_i + dx/2] for midpoints.
+        const double y = sample_weight(i) * output.membership(sample_x(i, minimum, maximum));
         if (y > 0.0 && cumulative + y >= half) {
-            return minimum + (i + (half - cumulative) / y) * dx;
+            const double cell_start = endpoints ? (i == 0 ? minimum : minimum + (i - 0.5) * dx) : minimum + i * dx;
+            const double cell_width = sample_weight(i) * dx;
+            return cell_start + (half - cumulative) / y * cell_width;
         }
         cumulative += y;
     }

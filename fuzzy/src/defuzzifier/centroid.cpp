@@ -16,10 +16,10 @@ double Centroid::defuzzify(const FuzzyOutput& output, double minimum, double max
     area = 0.0;
     moment = 0.0;
     const int n = samples();
-    const double dx = (maximum - minimum) / n;
+    // The sample spacing cancels in moment / area, so sums of weighted samples suffice.
     for (int i = 0; i < n; ++i) {
-        const double x = minimum + (i + 0.5) * dx;
-        const double y = output.membership(x);
+        const double x = sample_x(i, minimum, maximum);
+        const double y = sample_weight(i) * output.membership(x);
         area += y;
         moment += y * x;
     }

@@ -15,7 +15,6 @@ std::string_view OfMaximum::type_name() const noexcept {
 
 double OfMaximum::defuzzify(const FuzzyOutput& output, double minimum, double maximum) const noexcept {
     const int n = samples();
-    const double dx = (maximum - minimum) / n;
     // A plateau of a clipped set is flat to the last bit, but a plateau of a smooth peak is not:
     // samples within this relative tolerance of the maximum count as on it.
     constexpr double kRelativeTolerance = 1e-12;
@@ -23,7 +22,7 @@ double OfMaximum::defuzzify(const FuzzyOutput& output, double minimum, double ma
     double smallest = std::numeric_limits<double>::quiet_NaN();
     double largest = smallest;
     for (int i = 0; i < n; ++i) {
-        const double x = minimum + (i + 0.5) * dx;
+        const double x = sample_x(i, minimum, maximum);
         const double y = output.membership(x);
         if (!(y > 0.0)) continue;
         if (y > highest * (1.0 + kRelativeTolerance)) {

@@ -166,6 +166,11 @@ std::string defuzzifier_line(const Defuzzifier& defuzzifier, const std::string& 
         // fuzzylite its Automatic guess (which would pick Tsukamoto for monotonic terms).
         text += " TakagiSugeno";
     } else {
+        if (defuzzifier.sampling() == Sampling::endpoints) {
+            throw Error(source, "",
+                        "cannot write " + std::string(defuzzifier.type_name()) +
+                            " with endpoints sampling (MATLAB's) as FLL: fuzzylite samples midpoints only");
+        }
         // fuzzylite only samples: an exact (resolution 0) integral is written as our default
         // sampling, the closest it can get; say nothing and it would use its own 100.
         const int resolution = defuzzifier.resolution() > 0 ? defuzzifier.resolution() : kDefaultResolution;

@@ -69,10 +69,23 @@ std::shared_ptr<const Defuzzifier> read_defuzzifier(const JsonNode& node) {
     if (node.value().is_string()) {
         return at_node(node, [&] { return make_defuzzifier(node.as_string(), 0); });
     }
-    node.expect_object({"type", "resolution"});
+    node.expect_object({"type", "resolution", "sampling"});
     const int resolution = node.has("resolution") ? node.at("resolution").as_int(1, 10'000'000) : 0;
+    Sampling sampling = Sampling::midpoints;
+    if (node.has("sampling")) {
+        const JsonNode mode = node.at("sampling");
+        const std::string name = mode.as_string();
+        if (name == "endpoints") {
+            sampling = Sampling::endpoints;
+        } else if (name != "midpoints") {
+            mode.fail("expected \"midpoints\" or \"endpoints\", got \"" + name + "\"");
+        }
+        if (!node.has("resolution")) {
+            mode.fail("\"sampling\" needs a \"resolution\" (exact integration does not sample)");
+        }
+    }
     const JsonNode type = node.at("type");
-    return at_node(type, [&] { return make_defuzzifier(type.as_string(), resolution); });
+    return at_node(type, [&] { return make_defuzzifier(type.as_string(), resolution, sampling); });
 }
 
 InputVariable read_input(const JsonNode& node, std::size_t input_count) {

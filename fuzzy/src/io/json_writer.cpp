@@ -52,6 +52,7 @@ std::string to_json(const Engine& engine) {
         object["aggregation"] = std::string(output.aggregation.name());
         nlohmann::json defuzzifier{{"type", std::string(output.defuzzifier->type_name())}};
         if (output.defuzzifier->resolution() > 0) defuzzifier["resolution"] = output.defuzzifier->resolution();
+        if (output.defuzzifier->sampling() == Sampling::endpoints) defuzzifier["sampling"] = "endpoints";
         object["defuzzifier"] = std::move(defuzzifier);
         object["terms"] = terms_json(output.terms);
         outputs.push_back(std::move(object));

@@ -12,17 +12,40 @@ namespace fuzzy {
 /// sets (Triangle, Trapezoid, Rectangle, Ramp, Discrete under Minimum or AlgebraicProduct
 /// implication and Maximum aggregation) in closed form, and sample at kDefaultResolution
 /// anything else.
+///
+/// With `Sampling::endpoints` they sample at x_i = min + i (max - min)/(N - 1), i = 0 .. N - 1
+/// (MATLAB's and Octave's `linspace(min, max, N)`) and Centroid and Bisector integrate with the
+/// trapezoid rule (end samples weigh one half), as Octave's `defuzz` does with `trapz`.
 class IntegralDefuzzifier : public Defuzzifier {
 public:
-    explicit IntegralDefuzzifier(int resolution) noexcept : resolution_(resolution) {}
+    explicit IntegralDefuzzifier(int resolution, Sampling sampling = Sampling::midpoints) noexcept
+        : resolution_(resolution), sampling_(sampling) {}
     /// 0 in exact mode.
     [[nodiscard]] int resolution() const noexcept final { return resolution_; }
     [[nodiscard]] bool exact() const noexcept { return resolution_ == 0; }
     /// The sample count actually used when sampling.
     [[nodiscard]] int samples() const noexcept { return resolution_ > 0 ? resolution_ : kDefaultResolution; }
+    [[nodiscard]] Sampling sampling() const noexcept final { return sampling_; }
+
+protected:
+    /// The i-th of `samples()` sample points over [minimum, maximum].
+    [[nodiscard]] double sample_x(int i, double minimum, double maximum) const noexcept {
+        const int n = samples();
+        if (sampling_ == Sampling::endpoints) {
+            return i == n - 1 ? maximum : minimum + i * ((maximum - minimum) / (n - 1));
+        }
+        return minimum + (i + 0.5) * ((maximum - minimum) / n);
+    }
+    /// The integration weight of the i-th sample (trapezoid rule for endpoints), in units of
+    /// the sample spacing.
+    [[nodiscard]] double sample_weight(int i) const noexcept {
+        if (sampling_ == Sampling::endpoints && (i == 0 || i == samples() - 1)) return 0.5;
+        return 1.0;
+    }
 
 private:
     int resolution_;
+    Sampling sampling_;
 };
 
 }  // namespace fuzzy

@@ -11,8 +11,8 @@ enum class MaximumPoint { smallest, mean, largest };
 /// LargestOfMaximum over the sampled aggregated set.
 class OfMaximum final : public IntegralDefuzzifier {
 public:
-    OfMaximum(MaximumPoint point, int resolution) noexcept
-        : IntegralDefuzzifier(resolution), point_(point) {}
+    OfMaximum(MaximumPoint point, int resolution, Sampling sampling = Sampling::midpoints) noexcept
+        : IntegralDefuzzifier(resolution, sampling), point_(point) {}
     [[nodiscard]] std::string_view type_name() const noexcept override;
     [[nodiscard]] double defuzzify(const FuzzyOutput& output, double minimum,
                                    double maximum) const noexcept override;

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <filesystem>
+#include <string_view>
+
+#include "fuzzy/defuzzifier.hpp"
+#include "fuzzy/engine.hpp"
+#include "fuzzy/engine_definition.hpp"
+
+namespace fuzzy {
+
+/// The sample count of MATLAB's and Octave's `evalfis` when none is given (NumSamplePoints,
+/// Octave's `num_points`): the output range is sampled at `linspace(min, max, 101)`.
+inline constexpr int kMatlabDefaultResolution = 101;
+
+/// How a FIS file's integrating defuzzifiers sample, since the file itself cannot say.
+/// The default follows MATLAB and Octave; fuzzylite's FIS files were written with
+/// fuzzylite's semantics in mind (`{100, Sampling::midpoints}`).
+struct FisOptions {
+    int resolution = kMatlabDefaultResolution;
+    Sampling sampling = Sampling::endpoints;
+};
+
+/// Reads an engine in MATLAB's (and Octave fuzzy-logic-toolkit's) FIS format: the [System],
+/// [Input N], [Output N] and [Rules] sections (docs/formats.md lists what maps to what).
+///
+/// Names are made into identifiers ('Food-Quality' becomes Food_Quality). Throws
+/// `fuzzy::Error` whose source is `source`, whose location is "line:column" and whose detail
+/// says what was expected. What the file can express but this library cannot represent with
+/// the same meaning (an MF type we lack, an Octave hedge other than .05 and .20, a hedged or
+/// negated Mamdani consequent, `sum` as AndMethod...) is refused, never dropped.
+[[nodiscard]] EngineDefinition read_fis(std::string_view text, std::string_view source = "<string>",
+                                        const FisOptions& options = {});
+
+/// Reads FIS text and builds the engine.
+[[nodiscard]] Engine load_fis_from_string(std::string_view text, std::string_view source = "<string>",
+                                          const FisOptions& options = {});
+
+/// Reads a FIS file and builds the engine; every error names the file and a line.
+[[nodiscard]] Engine load_fis(const std::filesystem::path& path, const FisOptions& options = {});
+
+}  // namespace fuzzy

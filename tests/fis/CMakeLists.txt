@@ -1,0 +1,15 @@
+# Tests of the FIS reader and writer: Octave fuzzy-logic-toolkit's examples (copied into
+# octave/, GPL-3, headers kept) replayed on evalfis reference tables (reference/, made by
+# scripts/octave-fis-reference.m), fuzzylite's FIS twins of its examples, round trips and
+# malformed files.
+add_executable(fuzzy_fis_tests test_fis_reader.cpp)
+target_link_libraries(fuzzy_fis_tests PRIVATE fuzzy::fuzzy fuzzy_test_main)
+target_compile_definitions(fuzzy_fis_tests PRIVATE FUZZY_FIS_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+find_path(FUZZY_FIS_FLL_EXAMPLES_DIR hybrid/tipper.fld
+          PATHS /usr/share/doc/fuzzylite/examples /usr/local/share/doc/fuzzylite/examples
+          DOC "fuzzylite's examples folder with .fis engines and .fld results (optional)")
+if(FUZZY_FIS_FLL_EXAMPLES_DIR)
+  target_compile_definitions(fuzzy_fis_tests PRIVATE FUZZY_FLL_EXAMPLES_DIR="${FUZZY_FIS_FLL_EXAMPLES_DIR}")
+endif()
+fuzzy_set_warnings(fuzzy_fis_tests)
+catch_discover_tests(fuzzy_fis_tests)

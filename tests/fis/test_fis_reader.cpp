@@ -1,0 +1,377 @@
+// The FIS reader and writer (fuzzy/io/fis_reader.hpp, fis_writer.hpp): Octave's
+// fuzzy-logic-toolkit examples replayed on evalfis reference tables, fuzzylite's FIS twins of
+// its examples replayed on fuzzylite's .fld tables, round trips, and malformed files.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fuzzy/engine.hpp"
+#include "fuzzy/error.hpp"
+#include "fuzzy/io/fis_reader.hpp"
+#include "fuzzy/io/fis_writer.hpp"
+#include "fuzzy/io/json_loader.hpp"
+
+namespace {
+
+const std::filesystem::path kDir = FUZZY_FIS_TESTS_DIR;
+
+std::string read_text(const std::filesystem::path& path) {
+    std::ifstream file(path, std::ios::binary);
+    REQUIRE(file);
+    std::ostringstream text;
+    text << file.rdbuf();
+    return text.str();
+}
+
+/// A table with a header row; columns are inputs then outputs, in FIS order.
+struct Table {
+    std::vector<std::string> names;
+    std::vector<std::vector<double>> rows;
+};
+
+Table read_table(const std::filesystem::path& path) {
+    std::istringstream text(read_text(path));
+    Table table;
+    std::string line;
+    std::getline(text, line);
+    std::istringstream header(line);
+    for (std::string name; header >> name;) table.names.push_back(name);
+    while (std::getline(text, line)) {
+        std::istringstream fields(line);
+        std::vector<double> row;
+        for (std::string field; fields >> field;) {
+            row.push_back(field == "nan" || field == "-nan" || field == "NaN" ? std::nan("") : std::stod(field));
+        }
+        if (row.empty()) continue;
+        REQUIRE(row.size() == table.names.size());
+        table.rows.push_back(std::move(row));
+    }
+    return table;
+}
+
+bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+/// Largest |ours - table| over every row and output (columns by position); NaN on one side
+/// only counts as infinite.
+double max_difference(const fuzzy::Engine& engine, const Table& table) {
+    const std::size_t n = engine.inputs().size();
+    REQUIRE(table.names.size() == n + engine.outputs().size());
+    double worst = 0.0;
+    for (const std::vector<double>& row : table.rows) {
+        const std::vector<double> outputs = engine.evaluate(std::vector<double>(row.begin(), row.begin() + static_cast<long>(n)));
+        for (std::size_t o = 0; o < outputs.size(); ++o) {
+            const double expected = row[n + o];
+            if (std::isnan(expected) && std::isnan(outputs[o])) continue;
+            if (std::isnan(expected) != std::isnan(outputs[o])) return INFINITY;
+            worst = std::max(worst, std::abs(expected - outputs[o]));
+        }
+    }
+    return worst;
+}
+
+/// Both engines give bit-identical outputs on every row of the table's inputs.
+bool same_behaviour(const fuzzy::Engine& a, const fuzzy::Engine& b, const Table& table) {
+    const std::size_t n = a.inputs().size();
+    for (const std::vector<double>& row : table.rows) {
+        const std::vector<double> inputs(row.begin(), row.begin() + static_cast<long>(n));
+        const std::vector<double> x = a.evaluate(inputs);
+        const std::vector<double> y = b.evaluate(inputs);
+        if (x.size() != y.size()) return false;
+        for (std::size_t o = 0; o < x.size(); ++o) {
+            if (!same(x[o], y[o])) return false;
+        }
+    }
+    return true;
+}
+
+struct OctaveExample {
+    const char* name;
+    /// The table matched: the toolkit's own, or ".sum" (AggMethod='sum', see docs/formats.md).
+    const char* table;
+    double tolerance;  ///< < 0: refused, with this error
+    const char* why_or_error;
+};
+
+// Tolerances: both sides sample 101 endpoints and integrate with the trapezoid rule (Mamdani)
+// or form the same weighted average (Sugeno) over the same doubles, so only the order of
+// floating-point operations differs.
+const OctaveExample kOctave[] = {
+    {"cubic_approximator", "", 1e-12, "Sugeno, linear consequents: same arithmetic, rounding only"},
+    {"heart_disease_risk", ".sum", 1e-12,
+     "Sugeno, AggMethod='max': the toolkit max-merges equal rule outputs, MATLAB and we do not; matched with 'sum'"},
+    {"linear_tip_calculator", ".sum", 1e-12,
+     "Sugeno, AggMethod='max': the toolkit max-merges equal rule outputs, MATLAB and we do not; matched with 'sum'"},
+    {"mamdani_tip_calculator", "", 1e-9, "Mamdani centroid, 101 endpoints and trapz as evalfis; rounding of the sums"},
+    {"investment_portfolio", "", -1, "42:19: 'zmf' as ZShape: unknown term type 'ZShape'"},
+    {"sugeno_tip_calculator", "", -1, "89:2: Octave's hedge .30 (mu^(3)) has no equivalent here"},
+};
+
+}  // namespace
+
+TEST_CASE("fis: Octave's examples match evalfis on a 21^n grid", "[fis][octave]") {
+    for (const OctaveExample& example : kOctave) {
+        INFO(example.name);
+        const std::filesystem::path fis = kDir / "octave" / (std::string(example.name) + ".fis");
+        if (example.tolerance < 0) {
+            try {
+                (void)fuzzy::load_fis(fis);
+                FAIL("expected an error");
+            } catch (const fuzzy::Error& error) {
+                const std::string what = error.what();
+                CHECK(what.find(example.why_or_error) != std::string::npos);
+                INFO(what);
+            }
+            continue;
+        }
+        const fuzzy::Engine engine = fuzzy::load_fis(fis);
+        const Table table = read_table(kDir / "reference" / (std::string(example.name) + example.table + ".tsv"));
+        const double difference = max_difference(engine, table);
+        std::cout << "fis octave " << example.name << example.table << ": max difference " << difference << " ("
+                  << table.rows.size() << " rows)\n";
+        CHECK(difference <= example.tolerance);
+        if (std::string(example.table) == ".sum") {
+            // The toolkit's own table differs wherever two fired rules give the same value.
+            const double own = max_difference(engine, read_table(kDir / "reference" / (std::string(example.name) + ".tsv")));
+            std::cout << "fis octave " << example.name << " (toolkit's AggMethod): max difference " << own << "\n";
+            CHECK(own > example.tolerance);
+        }
+    }
+}
+
+TEST_CASE("fis: round trips FIS -> engine -> FIS and FIS -> JSON -> FIS keep the outputs", "[fis][roundtrip]") {
+    for (const OctaveExample& example : kOctave) {
+        if (example.tolerance < 0) continue;
+        INFO(example.name);
+        const std::filesystem::path fis = kDir / "octave" / (std::string(example.name) + ".fis");
+        const fuzzy::Engine engine = fuzzy::load_fis(fis);
+        const Table table = read_table(kDir / "reference" / (std::string(example.name) + example.table + ".tsv"));
+        const std::string written = fuzzy::to_fis(engine);
+        const fuzzy::Engine again = fuzzy::load_fis_from_string(written, "written.fis");
+        CHECK(same_behaviour(engine, again, table));
+        CHECK(fuzzy::to_fis(again) == written);
+        const fuzzy::Engine via_json = fuzzy::load_engine_from_string(fuzzy::to_json(engine), "written.json");
+        CHECK(same_behaviour(engine, via_json, table));
+        const fuzzy::Engine back = fuzzy::load_fis_from_string(fuzzy::to_fis(via_json), "back.fis");
+        CHECK(same_behaviour(engine, back, table));
+    }
+}
+
+TEST_CASE("fis: endpoints sampling is MATLAB's trapz over linspace", "[fis][defuzzifier]") {
+    // One rule fired at 0.5 over a Triangle 0 1 2 on [0, 2] with 5 samples: x = 0 .5 1 1.5 2,
+    // mu = 0 .5 .5 .5 0; trapz weights .5 1 1 1 .5 give a centroid of exactly 1; an asymmetric
+    // range [0, 3] (x = 0 .75 1.5 2.25 3, mu = 0 .5 .5 0 0 after clipping... computed below).
+    const char* json = R"({"name": "e", "inputs": [{"name": "x", "range": [0, 1], "terms": [
+        {"name": "a", "type": "Ramp", "parameters": [0, 1]}]}],
+      "outputs": [{"name": "y", "range": [0, 3],
+        "defuzzifier": {"type": "Centroid", "resolution": 5, "sampling": "endpoints"},
+        "terms": [{"name": "t", "type": "Triangle", "parameters": [0, 1, 2]}]}],
+      "rule_blocks": [{"rules": ["if x is a then y is t"]}]})";
+    const fuzzy::Engine engine = fuzzy::load_engine_from_string(json);
+    // x = 0, .75, 1.5, 2.25, 3; mu = min(.5, tri) = 0, .5, .5, 0, 0; weights .5 1 1 1 .5:
+    // sum(w mu x) / sum(w mu) = (.375 + .75) / 1 = 1.125.
+    CHECK(engine.evaluate(std::vector<double>{0.5})[0] == Approx(1.125).epsilon(1e-15));
+    CHECK(fuzzy::to_json(engine).find("\"sampling\": \"endpoints\"") != std::string::npos);
+}
+
+#ifdef FUZZY_FLL_EXAMPLES_DIR
+TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[fis][fuzzylite]") {
+    // fuzzylite wrote these files from its own engines: its Centroid samples 100 midpoints.
+    const fuzzy::FisOptions fuzzylite{100, fuzzy::Sampling::midpoints};
+    const std::filesystem::path root = FUZZY_FLL_EXAMPLES_DIR;
+    std::size_t loaded = 0;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+        if (entry.path().extension() != ".fis") continue;
+        if (entry.path().string().find("/original/") != std::string::npos) continue;
+        std::filesystem::path fld = entry.path();
+        fld.replace_extension(".fld");
+        if (!std::filesystem::exists(fld)) continue;
+        const std::string name = entry.path().lexically_relative(root).string();
+        // The FIS file does not carry fuzzylite's resolution; its FLL twin (which made the
+        // .fld) does.
+        fuzzy::FisOptions options = fuzzylite;
+        std::filesystem::path fll = entry.path();
+        fll.replace_extension(".fll");
+        if (std::filesystem::exists(fll)) {
+            const std::string text = read_text(fll);
+            for (const char* type : {"Centroid ", "Bisector ", "MeanOfMaximum ", "SmallestOfMaximum ", "LargestOfMaximum "}) {
+                const std::size_t at = text.find(std::string("defuzzifier: ") + type);
+                if (at != std::string::npos) options.resolution = std::stoi(text.substr(at + 13 + std::string(type).size()));
+            }
+        }
+        try {
+            const fuzzy::Engine engine = fuzzy::load_fis(entry.path(), options);
+            const Table table = read_table(fld);
+            const double difference = max_difference(engine, table);
+            std::cout << "fis fuzzylite " << name << ": max difference " << difference << "\n";
+            // The .fld prints 9 decimals; cubic_approximator's outputs reach 125, so its last
+            // digits carry more of fuzzylite's own rounding.
+            const double tolerance = name.find("cubic") != std::string::npos ? 1e-7 : 1e-8;
+            CHECK(difference <= tolerance);
+            ++loaded;
+        } catch (const fuzzy::Error& error) {
+            std::cout << "fis fuzzylite " << name << ": refused: " << error.what() << "\n";
+            const std::string what = error.what();
+            // Each refusal is one of the documented ones (docs/formats.md).
+            const bool known = what.find("a fuzzylite extension) is not supported") != std::string::npos ||
+                               what.find("is not supported yet") != std::string::npos ||
+                               what.find("unknown term type 'ZShape'") != std::string::npos ||
+                               what.find("Octave's hedge .30") != std::string::npos ||
+                               what.find("a rule needs at least one nonzero antecedent index") != std::string::npos;
+            CHECK(known);
+        }
+    }
+    CHECK(loaded == 8);
+}
+#endif
+
+namespace {
+
+const std::string kGood = R"([System]
+Name='t'
+Type='mamdani'
+NumInputs=1
+NumOutputs=1
+NumRules=1
+AndMethod='min'
+OrMethod='max'
+ImpMethod='min'
+AggMethod='max'
+DefuzzMethod='centroid'
+
+[Input1]
+Name='x'
+Range=[0 1]
+NumMFs=2
+MF1='lo':'trimf',[0 0 1]
+MF2='hi':'trimf',[0 1 1]
+
+[Output1]
+Name='y'
+Range=[0 1]
+NumMFs=1
+MF1='a':'trimf',[0 0.5 1]
+
+[Rules]
+1, 1 (1) : 1
+)";
+
+/// kGood with the first occurrence of `from` replaced by `to`.
+std::string variant(const std::string& from, const std::string& to) {
+    std::string text = kGood;
+    const std::size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+    return text;
+}
+
+struct Malformed {
+    std::string text;
+    std::string message;
+};
+
+}  // namespace
+
+TEST_CASE("fis: the reference file loads", "[fis][errors]") {
+    const fuzzy::Engine engine = fuzzy::load_fis_from_string(kGood, "t.fis");
+    CHECK(engine.evaluate(std::vector<double>{0.0})[0] == Approx(0.5).epsilon(1e-12));
+}
+
+TEST_CASE("fis: malformed files name the line and column", "[fis][errors]") {
+    const std::vector<Malformed> cases = {
+        {"", "t.fis:1:1: expected a [System] section (is this a FIS file?)"},
+        {variant("[System]", "[Sistem]"), "t.fis:1:1: expected [System] first, got [Sistem]"},
+        {variant("[Rules]\n1, 1 (1) : 1\n", ""), "t.fis:27:1: expected a [Rules] section (the file ends without one)"},
+        {variant("NumInputs=1", "NumInputs=2"), "t.fis:4:11: NumInputs=2 but the file has 1 [InputN] sections"},
+        {variant("NumRules=1", "NumRules=2"), "t.fis:6:10: NumRules=2 but [Rules] (line 26) has 1 rules"},
+        {variant("NumMFs=2", "NumMFs=3"), "t.fis:16:8: NumMFs=3 but [Input1] has 2 MF lines"},
+        {variant("NumInputs=1", "NumInputs=one"), "t.fis:4:11: expected a non-negative integer, got 'one'"},
+        {variant("Range=[0 1]", "Range=[0 x]"), "t.fis:15:10: expected a number, got 'x'"},
+        {variant("Range=[0 1]", "Range=[1 0]"), "t.fis:15:7: expected Range=[min max] with finite min < max"},
+        {variant("Range=[0 1]", "Range=[0 1 2]"), "t.fis:15:7: expected Range=[min max], got 3 numbers"},
+        {variant("Range=[0 1]", "Range=[0 1"), "t.fis:15:11: expected ']' to close the list of numbers"},
+        {variant("'trimf',[0 0 1]", "'blobmf',[0 0 1]"), "t.fis:17:10: unknown MF type 'blobmf' (expected trimf"},
+        {variant("'trimf',[0 0 1]", "'trimf',[0 1]"), "t.fis:17:18: 'trimf' expects 3 parameters [a b c], got 2"},
+        {variant("'trimf',[0 0 1]", "'spikemf',[0 1]"), "t.fis:17:10: MF type 'spikemf' (fuzzylite's Spike) is not supported yet"},
+        {variant("MF2='hi'", "MF3='hi'"), "t.fis:18:1: expected MF2, got MF3"},
+        {variant("1, 1 (1) : 1", "3, 1 (1) : 1"), "t.fis:27:1: 'x' has 2 MFs, so index 3 refers to no MF"},
+        {variant("1, 1 (1) : 1", "1, 2 (1) : 1"), "t.fis:27:4: 'y' has 1 MFs, so index 2 refers to no MF"},
+        {variant("1, 1 (1) : 1", "1 1, 1 (1) : 1"), "t.fis:27:1: expected 1 antecedent indices (one per input) before ',', got 2"},
+        {variant("1, 1 (1) : 1", "1, 1 (1) : 3"), "t.fis:27:12: expected the connection 1 (and) or 2 (or) after ':'"},
+        {variant("1, 1 (1) : 1", "1, 1 (1.5) : 1"), "t.fis:27:7: expected a rule weight in [0, 1]"},
+        {variant("1, 1 (1) : 1", "1, 1 (1)"), "t.fis:27:9: expected ': 1' (and) or ': 2' (or) after the weight"},
+        {variant("1, 1 (1) : 1", "1 1 (1) : 1"), "t.fis:27:12: expected a rule 'antecedents, consequents (weight) : connection'"},
+        {variant("1, 1 (1) : 1", "0, 1 (1) : 1"), "t.fis:27:1: a rule needs at least one nonzero antecedent index"},
+        {variant("1, 1 (1) : 1", "1, -1 (1) : 1"), "t.fis:27:4: a negated or hedged Mamdani consequent (-1) hedges the output MF itself"},
+        {variant("1, 1 (1) : 1", "1.3, 1 (1) : 1"), "t.fis:27:1: Octave's hedge .30 (mu^(3)) has no equivalent here"},
+        {variant("AndMethod='min'", "AndMethod='sum'"), "t.fis:7:11: AndMethod='sum' is an s-norm; AndMethod needs a t-norm"},
+        {variant("OrMethod='max'", "OrMethod='maxx'"), "t.fis:8:10: unknown OrMethod 'maxx' (expected max, probor, sum, or"},
+        {variant("DefuzzMethod='centroid'", "DefuzzMethod='wtaver'"),
+         "t.fis:11:14: Type='mamdani' needs an integrating DefuzzMethod"},
+        {variant("Type='mamdani'", "Type='fuzzy'"), "t.fis:3:6: expected Type='mamdani' or Type='sugeno', got 'fuzzy'"},
+        {variant("Type='mamdani'", "Type=mamdani"), "t.fis:3:6: expected a string in single quotes, got 'mamdani'"},
+        {variant("Name='x'", "Name='x"), "t.fis:14:6: expected ' to close the string that starts here"},
+        {variant("Name='t'", "Nome='t'"), "t.fis:2:1: unknown [System] key 'Nome'"},
+        {variant("[Input1]", "[Input2]"), "t.fis:13:1: expected [Input1], got [Input2]"},
+        {variant("MF1='a':'trimf'", "MF1='a':'constant'"),
+         "t.fis:24:9: 'constant' MFs are Sugeno consequents: they belong to outputs of Type='sugeno' only"},
+        {variant("MF1='lo':'trimf'", "MF1='lo' 'trimf'"), "t.fis:17:10: expected ':' after the MF name, then 'type'"},
+        {kGood.substr(0, kGood.find("[Output1]")), "t.fis:5:12: NumOutputs=1 but the file has 0 [OutputN] sections"},
+    };
+    for (const Malformed& each : cases) {
+        INFO(each.text);
+        try {
+            (void)fuzzy::load_fis_from_string(each.text, "t.fis");
+            FAIL("expected an error: " + each.message);
+        } catch (const fuzzy::Error& error) {
+            const std::string what = error.what();
+            INFO(what);
+            CHECK(what.compare(0, each.message.size(), each.message) == 0);
+        }
+    }
+}
+
+TEST_CASE("fis: the writer refuses what FIS cannot express", "[fis][writer]") {
+    const fuzzy::Engine engine = fuzzy::load_fis_from_string(kGood, "t.fis");
+    CHECK(fuzzy::to_fis(engine).find("DefuzzMethod='centroid'") != std::string::npos);
+    const auto refused = [](const std::string& json, const std::string& message) {
+        const fuzzy::Engine other = fuzzy::load_engine_from_string(json, "e.json");
+        try {
+            (void)fuzzy::to_fis(other);
+            FAIL("expected an error: " + message);
+        } catch (const fuzzy::Error& error) {
+            const std::string what = error.what();
+            INFO(what);
+            CHECK(what.find(message) != std::string::npos);
+        }
+    };
+    const std::string head = R"({"name": "e", "inputs": [{"name": "x", "range": [0, 1], "terms": [
+        {"name": "a", "type": "Ramp", "parameters": [0, 1]}, {"name": "b", "type": "Ramp", "parameters": [1, 0]}]}],
+      "outputs": [{"name": "y", "range": [0, 1], )";
+    refused(head + R"("defuzzifier": "Centroid", "terms": [{"name": "t", "type": "Triangle", "parameters": [0, 0.5, 1]}]}],
+      "rule_blocks": [{"rules": ["if x is a then y is t"]}]})",
+            "cannot write as FIS: output 'y' with exact Centroid: FIS cannot record a resolution");
+    refused(head + R"("defuzzifier": {"type": "Centroid", "resolution": 101, "sampling": "endpoints"},
+      "terms": [{"name": "t", "type": "Discrete", "parameters": [0, 0, 1, 1]}]}],
+      "rule_blocks": [{"rules": ["if x is a then y is t"]}]})",
+            "cannot write as FIS: term 'y.t' of type Discrete (FIS has no such MF)");
+    refused(head + R"("defuzzifier": {"type": "Centroid", "resolution": 101, "sampling": "endpoints"},
+      "terms": [{"name": "t", "type": "Triangle", "parameters": [0, 0.5, 1]}]}],
+      "rule_blocks": [{"rules": ["if x is extremely a then y is t"]}]})",
+            "the hedge 'extremely' has no FIS code");
+    refused(head + R"("defuzzifier": {"type": "Centroid", "resolution": 101, "sampling": "endpoints"},
+      "terms": [{"name": "t", "type": "Triangle", "parameters": [0, 0.5, 1]}]}],
+      "rule_blocks": [{"rules": ["if x is a and x is b then y is t"]}]})",
+            "it tests input 'x' twice");
+    refused(head + R"("defuzzifier": {"type": "Centroid", "resolution": 101, "sampling": "endpoints"},
+      "terms": [{"name": "t", "type": "Triangle", "parameters": [0, 0.5, 1]}]}],
+      "rule_blocks": [{"rules": ["if x is a then y is very t"]}]})",
+            "a hedged Mamdani consequent means another thing in Octave");
+}
