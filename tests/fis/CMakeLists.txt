@@ -13,3 +13,19 @@ if(FUZZY_FIS_FLL_EXAMPLES_DIR)
 endif()
 fuzzy_set_warnings(fuzzy_fis_tests)
 catch_discover_tests(fuzzy_fis_tests)
+
+# The `fuzzy` tool on FIS files (run as a subprocess, as in tests/cli).
+if(TARGET fuzzy_cli)
+  set(FUZZY_FIS_TEST_TMP_DIR "${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  file(MAKE_DIRECTORY "${FUZZY_FIS_TEST_TMP_DIR}")
+  add_executable(fuzzy_fis_cli_tests test_fis_cli.cpp)
+  target_link_libraries(fuzzy_fis_cli_tests PRIVATE fuzzy::fuzzy fuzzy_test_main)
+  target_compile_definitions(fuzzy_fis_cli_tests PRIVATE
+    FUZZY_CLI_PATH="$<TARGET_FILE:fuzzy_cli>"
+    FUZZY_RULES_DIR="${FUZZY_SOURCE_RULES_DIR}"
+    FUZZY_FIS_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    FUZZY_TEST_TMP_DIR="${FUZZY_FIS_TEST_TMP_DIR}")
+  add_dependencies(fuzzy_fis_cli_tests fuzzy_cli)
+  fuzzy_set_warnings(fuzzy_fis_cli_tests)
+  catch_discover_tests(fuzzy_fis_cli_tests)
+endif()
