@@ -181,6 +181,41 @@ TEST_CASE("fis: endpoints sampling is MATLAB's trapz over linspace", "[fis][defu
     CHECK(fuzzy::to_json(engine).find("\"sampling\": \"endpoints\"") != std::string::npos);
 }
 
+TEST_CASE("fis: endpoints Bisector and the sampling key's errors", "[fis][defuzzifier]") {
+    const auto engine_with = [](const std::string& defuzzifier, const std::string& term) {
+        return R"({"name": "e", "inputs": [{"name": "x", "range": [0, 1], "terms": [
+            {"name": "a", "type": "Ramp", "parameters": [0, 1]}]}],
+          "outputs": [{"name": "y", "range": [0, 4], "defuzzifier": )" + defuzzifier + R"(,
+            "terms": [{"name": "t", )" + term + R"(}]}],
+          "rule_blocks": [{"rules": ["if x is a then y is t"]}]})";
+    };
+    const std::string bisector = R"({"type": "Bisector", "resolution": 5, "sampling": "endpoints"})";
+    // x = 0 1 2 3 4, weights .5 1 1 1 .5. A flat set: half the area (2 of 4) is reached in
+    // the cell [1.5, 2.5] of x = 2 after 1.5, so at 1.5 + 0.5 = 2.
+    const fuzzy::Engine flat = fuzzy::load_engine_from_string(
+        engine_with(bisector, R"("type": "Rectangle", "parameters": [-1, 5])"));
+    CHECK(flat.evaluate(std::vector<double>{1.0})[0] == Approx(2.0).epsilon(1e-15));
+    // A rising ramp: weighted samples 0 .25 .5 .75 .5 (area 2, half 1); the cell of x = 3
+    // starts at 2.5 after .75 and holds .75, so 2.5 + .25 / .75.
+    const fuzzy::Engine ramp = fuzzy::load_engine_from_string(
+        engine_with(bisector, R"("type": "Ramp", "parameters": [0, 4])"));
+    CHECK(ramp.evaluate(std::vector<double>{1.0})[0] == Approx(2.5 + 1.0 / 3.0).epsilon(1e-15));
+    const auto error_of = [&](const std::string& defuzzifier) -> std::string {
+        try {
+            (void)fuzzy::load_engine_from_string(engine_with(defuzzifier, R"("type": "Ramp", "parameters": [0, 4])"), "e.json");
+        } catch (const fuzzy::Error& error) {
+            return error.what();
+        }
+        return "no error";
+    };
+    CHECK(error_of(R"({"type": "Centroid", "sampling": "endpoints"})") ==
+          "e.json:/outputs/0/defuzzifier/sampling: \"sampling\" needs a \"resolution\" (exact integration does not sample)");
+    CHECK(error_of(R"({"type": "Centroid", "resolution": 9, "sampling": "ends"})") ==
+          "e.json:/outputs/0/defuzzifier/sampling: expected \"midpoints\" or \"endpoints\", got \"ends\"");
+    CHECK(error_of(R"({"type": "Centroid", "resolution": 1, "sampling": "endpoints"})") ==
+          "e.json:/outputs/0/defuzzifier/type: endpoints sampling needs a resolution of at least 2, got 1");
+}
+
 #ifdef FUZZY_FLL_EXAMPLES_DIR
 TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[fis][fuzzylite]") {
     // fuzzylite wrote these files from its own engines: its Centroid samples 100 midpoints.
