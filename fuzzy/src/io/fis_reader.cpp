@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -238,7 +239,7 @@ private:
     }
 
     /// "[a b c]" (spaces or commas between numbers), the whole of `value`.
-    std::vector<double> vector(std::string_view value, Located where) const {
+    std::vector<double> numbers(std::string_view value, Located where) const {
         if (value.empty() || value.front() != '[') fail(where, "expected '[' to start a list of numbers, got '" + std::string(value) + "'");
         const std::size_t close = value.find(']');
         if (close == std::string_view::npos) fail(where.line, where.column + value.size(), "expected ']' to close the list of numbers");
@@ -292,7 +293,7 @@ private:
             variable.name = whole_string(value, value_at);
             variable.name_at = value_at;
         } else if (key == "Range") {
-            const std::vector<double> bounds = vector(value, value_at);
+            const std::vector<double> bounds = numbers(value, value_at);
             if (bounds.size() != 2) fail(value_at, "expected Range=[min max], got " + std::to_string(bounds.size()) + " numbers");
             variable.range = Range{bounds[0], bounds[1]};
             variable.range_at = value_at;
@@ -355,52 +356,52 @@ private:
         ++i;
         while (i < value.size() && is_space(value[i])) ++i;
         mf.parameters_at = {value_at.line, value_at.column + i};
-        mf.parameters = vector(value.substr(i), mf.parameters_at);
+        mf.parameters = numbers(value.substr(i), mf.parameters_at);
         variable.mfs.push_back(std::move(mf));
     }
 
     // ---- [Rules] -----------------------------------------------------------------------
 
     /// "a1 a2 ..., c1 c2 ... (weight) : connection"
-    void rule(std::size_t number_, std::string_view line, std::size_t first) {
+    void rule(std::size_t line_number, std::string_view line, std::size_t first) {
         RawRule raw;
-        raw.where = {number_, first + 1};
+        raw.where = {line_number, first + 1};
         const std::size_t comma = line.find(',', first);
         if (comma == std::string_view::npos) {
-            fail(number_, line.size() + 1, "expected a rule 'antecedents, consequents (weight) : connection', such as '1 2, 1 (1) : 1'");
+            fail(line_number, line.size() + 1, "expected a rule 'antecedents, consequents (weight) : connection', such as '1 2, 1 (1) : 1'");
         }
         const std::size_t open = line.find('(', comma);
-        if (open == std::string_view::npos) fail(number_, line.size() + 1, "expected '(weight)' after the consequents");
+        if (open == std::string_view::npos) fail(line_number, line.size() + 1, "expected '(weight)' after the consequents");
         const std::size_t close = line.find(')', open);
-        if (close == std::string_view::npos) fail(number_, line.size() + 1, "expected ')' after the rule weight");
+        if (close == std::string_view::npos) fail(line_number, line.size() + 1, "expected ')' after the rule weight");
         const std::size_t colon = line.find(':', close);
-        if (colon == std::string_view::npos) fail(number_, line.size() + 1, "expected ': 1' (and) or ': 2' (or) after the weight");
-        words(line, first, comma, number_, raw.antecedents, raw.antecedent_at);
-        words(line, comma + 1, open, number_, raw.consequents, raw.consequent_at);
+        if (colon == std::string_view::npos) fail(line_number, line.size() + 1, "expected ': 1' (and) or ': 2' (or) after the weight");
+        words(line, first, comma, line_number, raw.antecedents, raw.antecedent_at);
+        words(line, comma + 1, open, line_number, raw.consequents, raw.consequent_at);
         {
             std::vector<double> weight;
             std::vector<Located> weight_at;
-            words(line, open + 1, close, number_, weight, weight_at);
-            if (weight.size() != 1) fail(number_, open + 2, "expected one weight between '(' and ')'");
+            words(line, open + 1, close, line_number, weight, weight_at);
+            if (weight.size() != 1) fail(line_number, open + 2, "expected one weight between '(' and ')'");
             raw.weight = weight[0];
             raw.weight_at = weight_at[0];
             if (!(raw.weight >= 0.0 && raw.weight <= 1.0)) fail(raw.weight_at, "expected a rule weight in [0, 1]");
         }
         for (std::size_t i = close + 1; i < colon; ++i) {
-            if (!is_space(line[i])) fail(number_, i + 1, "expected ':' after the weight");
+            if (!is_space(line[i])) fail(line_number, i + 1, "expected ':' after the weight");
         }
         std::vector<double> connection;
         std::vector<Located> connection_at;
-        words(line, colon + 1, line.size(), number_, connection, connection_at);
+        words(line, colon + 1, line.size(), line_number, connection, connection_at);
         if (connection.size() != 1 || (connection[0] != 1.0 && connection[0] != 2.0)) {
-            if (connection_at.empty()) fail(number_, colon + 2, "expected the connection 1 (and) or 2 (or) after ':'");
+            if (connection_at.empty()) fail(line_number, colon + 2, "expected the connection 1 (and) or 2 (or) after ':'");
             fail(connection_at.front(), "expected the connection 1 (and) or 2 (or) after ':'");
         }
         raw.connection = static_cast<int>(connection[0]);
         rules_.push_back(std::move(raw));
     }
 
-    void words(std::string_view line, std::size_t from, std::size_t to, std::size_t number_, std::vector<double>& values,
+    void words(std::string_view line, std::size_t from, std::size_t to, std::size_t line_number, std::vector<double>& values,
                std::vector<Located>& where) const {
         std::size_t i = from;
         while (i < to) {
@@ -408,7 +409,7 @@ private:
             const std::size_t start = i;
             while (i < to && !is_space(line[i])) ++i;
             if (i > start) {
-                const Located at_{number_, start + 1};
+                const Located at_{line_number, start + 1};
                 values.push_back(number(line.substr(start, i - start), at_, "a number"));
                 where.push_back(at_);
             }
