@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "fuzzy/io/fcl_reader.hpp"
+#include "fuzzy/io/fis_reader.hpp"
 #include "fuzzy/io/fll_reader.hpp"
 #include "fuzzy/io/json_loader.hpp"
 
@@ -76,8 +77,10 @@ Engine load_engine_file(const std::string& path) { return load_any(path, ""); }
 std::string input_format_of(const std::string& path, const std::string& format) {
     if (!format.empty()) return format;
     const std::filesystem::path extension = std::filesystem::path(path).extension();
+    if (extension == ".fll") return "fll";
     if (extension == ".fcl") return "fcl";
-    return extension == ".fll" ? "fll" : "json";
+    if (extension == ".fis") return "fis";
+    return "json";
 }
 
 Engine load_any(const std::string& path, const std::string& format) {
@@ -86,16 +89,17 @@ Engine load_any(const std::string& path, const std::string& format) {
     const std::string chosen = input_format_of(path, format);
     if (chosen == "fll") return load_fll_from_string(text, source);
     if (chosen == "fcl") return load_fcl_from_string(text, source);
+    if (chosen == "fis") return load_fis_from_string(text, source);
     return load_engine_from_string(text, source);
 }
 
 void add_format_option(CLI::App& command, std::string& format) {
     command
         .add_option("--format", format,
-                    "Rule file format: json, fll or fcl (default: by extension, .fll is FLL, .fcl "
-                    "is FCL, else JSON)")
+                    "Rule file format: json, fll, fcl or fis (default: by extension, .fll is "
+                    "FLL, .fcl is FCL, .fis is FIS, else JSON)")
         ->type_name("FORMAT")
-        ->check(CLI::IsMember({"json", "fll", "fcl"}));
+        ->check(CLI::IsMember({"json", "fll", "fcl", "fis"}));
 }
 
 void write_output_file(const std::string& text, const std::string& path) {
