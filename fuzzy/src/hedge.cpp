@@ -12,18 +12,21 @@ double hedge_somewhat(double x) noexcept { return std::sqrt(x); }
 double hedge_extremely(double x) noexcept {
     return x <= 0.5 ? 2.0 * x * x : 1.0 - 2.0 * (1.0 - x) * (1.0 - x);
 }
+// "x is any": fuzzylite's Any is 1 whatever the degree (even NaN), and the rule parser lets
+// no term follow it, so the proposition holds for every x.
+double hedge_any(double) noexcept { return 1.0; }
 double hedge_seldom(double x) noexcept {
     return x <= 0.5 ? std::sqrt(0.5 * x) : 1.0 - std::sqrt(0.5 * (1.0 - x));
 }
 
-// Adding a hedge: one function above and one line here. (fuzzylite's "any", which ignores
-// the term, needs parser support and is not offered yet.)
+// Adding a hedge: one function above and one line here ("any" also has a rule in the parser).
 constexpr std::array kHedges{
     Hedge{"not", &hedge_not},
     Hedge{"very", &hedge_very},
     Hedge{"somewhat", &hedge_somewhat},
     Hedge{"extremely", &hedge_extremely},
     Hedge{"seldom", &hedge_seldom},
+    Hedge{"any", &hedge_any},
 };
 
 }  // namespace

@@ -169,6 +169,20 @@ private:
         while (!at_end()) {
             const auto hedge = find_hedge(peek().text);
             if (!hedge) break;
+            if (hedge->is_any()) {
+                // As in fuzzylite, "any" ends the proposition: "x is any", "x is not any". The
+                // term index stays 0 (every input has a term); the hedge makes its degree moot.
+                if (std::string_view(kind) != "input") {
+                    fail(peek(), "a hedge or a term of output '" + variable_name +
+                                     "' ('any' applies to antecedents only)");
+                }
+                if (terms.empty()) fail(peek(), "a variable with terms before 'any'");
+                hedges.push_back(*hedge);
+                ++position_;
+                proposition.term = 0;
+                proposition.hedges.assign(hedges.rbegin(), hedges.rend());
+                return proposition;
+            }
             hedges.push_back(*hedge);
             ++position_;
         }
@@ -255,11 +269,13 @@ private:
 
 template <class Variables>
 std::string proposition_text(const Proposition& p, const Variables& variables) {
-    std::string text = variables[p.variable].name + " is ";
+    std::string text = variables[p.variable].name + " is";
     for (auto it = p.hedges.rbegin(); it != p.hedges.rend(); ++it) {
-        text += std::string(it->name()) + " ";
+        text += " " + std::string(it->name());
     }
-    return text + variables[p.variable].terms[p.term].name;
+    // Hedges are stored innermost first, so "any" (which takes no term) comes first.
+    if (!p.hedges.empty() && p.hedges.front().is_any()) return text;
+    return text + " " + variables[p.variable].terms[p.term].name;
 }
 
 }  // namespace

@@ -117,7 +117,7 @@ TEST_CASE("fll: names, numbers, heights, weights and hybrid blocks", "[fll]") {
     definition.source = "<test>";
 
     fuzzy::InputVariable input;
-    input.name = "any";  // a fuzzylite hedge, though not one of ours
+    input.name = "x_any";  // ("any" itself is now a hedge of ours too, so no valid name needs renaming)
     input.range = {-1.0, 0.1 + 0.2};
     input.terms.push_back(term("low", "Triangle", {-1.0, -0.5, 0.0}, 0.5));
     input.terms.push_back(term("high", "Gaussian", {0.30000000000000004, 1.0 / 3.0}));
@@ -146,12 +146,12 @@ TEST_CASE("fll: names, numbers, heights, weights and hybrid blocks", "[fll]") {
     fuzzy_block.conjunction = fuzzy::TNorm::algebraic_product();
     fuzzy_block.disjunction = fuzzy::SNorm::algebraic_sum();
     fuzzy_block.implication = fuzzy::TNorm::algebraic_product();
-    fuzzy_block.rules = {"if any is low then m is small with 0.25"};
+    fuzzy_block.rules = {"if x_any is low then m is small with 0.25"};
     definition.rule_blocks.push_back(std::move(fuzzy_block));
 
     fuzzy::RuleBlockDefinition crisp_block;
-    crisp_block.rules = {"if any is low or any is high and any is high then s is k",
-                         "if (any is low or any is high) and any is high then s is line"};
+    crisp_block.rules = {"if x_any is low or x_any is high and x_any is high then s is k",
+                         "if (x_any is low or x_any is high) and x_any is high then s is line"};
     definition.rule_blocks.push_back(std::move(crisp_block));
 
     const fuzzy::Engine engine(std::move(definition));
@@ -160,7 +160,7 @@ TEST_CASE("fll: names, numbers, heights, weights and hybrid blocks", "[fll]") {
     INFO(fll);
 
     CHECK(has_line(fll, "Engine: my_engine__v2_"));
-    CHECK(has_line(fll, "InputVariable: any_"));
+    CHECK(has_line(fll, "InputVariable: x_any"));
     CHECK(has_line(fll, "  range: -1 0.30000000000000004"));  // shortest round-trip text
     CHECK(has_line(fll, "  term: low Triangle -1 -0.5 0 0.5"));  // height appended
     CHECK(has_line(fll, "  term: high Gaussian 0.30000000000000004 0.3333333333333333"));
@@ -179,11 +179,11 @@ TEST_CASE("fll: names, numbers, heights, weights and hybrid blocks", "[fll]") {
     CHECK(has_line(fll, "RuleBlock: fuzzy_sets"));
     CHECK(has_line(fll, "  conjunction: AlgebraicProduct"));
     CHECK(has_line(fll, "  implication: AlgebraicProduct"));
-    CHECK(has_line(fll, "  rule: if any_ is low then m is small with 0.25"));
+    CHECK(has_line(fll, "  rule: if x_any is low then m is small with 0.25"));
     // The unnamed block that only feeds the Sugeno output.
     CHECK(has_line(fll, "RuleBlock: "));
     CHECK(has_line(fll, "  implication: none"));
     // Mixed operators are bracketed, so no reader's precedence rules can regroup them.
-    CHECK(has_line(fll, "  rule: if any_ is low or (any_ is high and any_ is high) then s is k"));
-    CHECK(has_line(fll, "  rule: if (any_ is low or any_ is high) and any_ is high then s is line"));
+    CHECK(has_line(fll, "  rule: if x_any is low or (x_any is high and x_any is high) then s is k"));
+    CHECK(has_line(fll, "  rule: if (x_any is low or x_any is high) and x_any is high then s is line"));
 }

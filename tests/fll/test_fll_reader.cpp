@@ -121,6 +121,12 @@ const Example kExamples[] = {
     {"hybrid/tipper", 1e-8, "9-decimal .fld; tip slope up to ~6 per input, 2 inputs", nullptr},
     {"mamdani/ObstacleAvoidance", 2e-9, "9-decimal .fld; Ramp slopes 1, Centroid 100", nullptr},
     {"mamdani/SimpleDimmer", 5e-9, "9-decimal .fld; triangles of slope 4, Centroid 200", nullptr},
+    {"mamdani/AllTerms", 5e-9, "9-decimal .fld; all 20 term types of one input, Centroid 200", nullptr},
+    // fuzzylite fires a rule only when its activation exceeds 1e-6 (Op::isGt with tolerance);
+    // this library fires every nonzero one. Here rule 4 reaches ~1e-7 (a product of two
+    // "not extremely" degrees), which EinsteinSum aggregation adds to the set: up to 7.1e-6.
+    {"mamdani/octave/investment_portfolio", 1e-5,
+     "9-decimal .fld; activations below 1e-6 fire here, not in fuzzylite (EinsteinSum)", nullptr},
     {"mamdani/octave/mamdani_tip_calculator", 1e-8, "9-decimal .fld; tip slope up to ~5 per input", nullptr},
     {"takagi-sugeno/ObstacleAvoidance", 2e-9, "9-decimal .fld; weighted average, slope < 1", nullptr},
     {"takagi-sugeno/SimpleDimmer", 2e-9, "9-decimal .fld; weighted average, slope 1", nullptr},
@@ -129,18 +135,17 @@ const Example kExamples[] = {
     {"takagi-sugeno/octave/linear_tip_calculator", 1e-8, "9-decimal .fld; tip slope up to ~1.25 per input", nullptr},
     // Unsupported: features the library does not have yet. The table stays honest by
     // asserting the exact error our reader gives.
-    {"mamdani/AllTerms", -1, "7:11", "term type 'ZShape' is not supported yet"},
     {"mamdani/Laundry", -1, "45:12",
      "'Detergent' is an output variable: chained outputs used as inputs are not supported yet"},
-    {"mamdani/SimpleDimmerChained", -1, "28:13", "term type 'Cosine' is not supported yet"},
-    {"mamdani/SimpleDimmerInverse", -1, "28:13", "term type 'Cosine' is not supported yet"},
-    {"mamdani/octave/investment_portfolio", -1, "6:15", "term type 'ZShape' is not supported yet"},
+    {"mamdani/SimpleDimmerChained", -1, "40:12",
+     "'Power' is an output variable: chained outputs used as inputs are not supported yet"},
+    {"mamdani/SimpleDimmerInverse", -1, "40:12",
+     "'Power' is an output variable: chained outputs used as inputs are not supported yet"},
     {"takagi-sugeno/approximation", -1, "22:18", "lock-previous: true (keep the previous output"},
     {"takagi-sugeno/octave/sugeno_tip_calculator", -1, "53:101",
      "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on"},
-    // Also needs Tsukamoto inference (WeightedAverage Automatic on monotonic terms, line 14);
-    // the first unsupported feature in file order is what the reader reports.
-    {"tsukamoto/tsukamoto", -1, "39:11", "term type 'ZShape' is not supported yet"},
+    {"tsukamoto/tsukamoto", -1, "14:32",
+     "WeightedAverage Automatic means Tsukamoto inference for term 'b' (Ramp, line 17), which is not supported yet"},
 };
 
 #ifdef FUZZY_FLL_EXAMPLES_DIR
@@ -420,7 +425,13 @@ TEST_CASE("fll: malformed files give errors naming the line", "[fll][errors]") {
         {5, "  lock-range: maybe", "5:15", "expected true or false for 'lock-range', got 'maybe'"},
         {6, "  term: low Triangle 0 0", "6:22", "Triangle expects 3 parameters (vertexA vertexB vertexC) and an optional height, got 2"},
         {6, "  term: low Triangel 0 0 1", "6:13", "unknown term type 'Triangel' (fuzzylite's: Bell, Binary, Concave, Constant, Cosine, Discrete, Function, Gaussian, GaussianProduct, Linear, PiShape, Ramp, Rectangle, SShape, Sigmoid, SigmoidDifference, SigmoidProduct, Spike, Trapezoid, Triangle, ZShape)"},
-        {6, "  term: low Spike 0 1", "6:13", "term type 'Spike' is not supported yet (supported: Bell, Constant, Discrete, Gaussian, GaussianProduct, Linear, Ramp, Rectangle, Sigmoid, Trapezoid, Triangle)"},
+        {6, "  term: low Spike 0 0", "6:19", "Spike width must be > 0"},
+        {6, "  term: low ZShape 1 0", "6:20", "ZShape needs start < end"},
+        {6, "  term: low Function", "6:21", "expected a formula after Function"},
+        {6, "  term: low Function x +", "6:25", "expected a number, a variable, a function or '(', found the end of the formula"},
+        {6, "  term: low Function max(x,  2", "6:31", "expected ')' after the 2 arguments of max, found the end of the formula"},
+        {6, "  term: low Function 2 * speed", "6:26", "expected a variable (known: x, x; constants: pi, e), found 'speed'"},
+        {6, "  term: low Function y * 2", "6:22", "'y' is an output variable: a Function reading outputs (a chained engine) is not supported yet"},
         {7, "  term: low Triangle 0 1 1", "7:9", "duplicate term name 'low' in variable 'x' (first at line 6)"},
         {7, "  colour: red", "7:3", "unknown key 'colour' in InputVariable 'x' (expected one of: description, enabled, range, lock-range, term)"},
         {3, "  enabled: false", "3:12", "disabled variables (enabled: false) are not supported yet; remove the variable or enable it"},
@@ -439,7 +450,8 @@ TEST_CASE("fll: malformed files give errors naming the line", "[fll][errors]") {
         {20, "  conjunction: HamacherProd", "20:16", "unknown t-norm 'HamacherProd' for 'conjunction' (fuzzylite's t-norms: Minimum, AlgebraicProduct, BoundedDifference, DrasticProduct, EinsteinProduct, HamacherProduct, NilpotentMinimum, or none)"},
         {22, "  implication: none", "24:26", "output 'y' is Mamdani (Centroid) but the rule block has no implication (implication: none)"},
         {23, "  activation: Highest 2", "23:15", "activation 'Highest' is not supported yet (supported: General, or none)"},
-        {24, "  rule: if x is any then y is high", "24:17", "the hedge 'any' is not supported yet"},
+        {24, "  rule: if x is any low then y is high", "line 24", "in rule 'if x is any low then y is high': column 13: expected 'and', 'or' or 'then' after a proposition, found 'low'"},
+        {24, "  rule: if x is low then y is any", "line 24", "in rule 'if x is low then y is any': column 23: expected a hedge or a term of output 'y' ('any' applies to antecedents only), found 'any'"},
         {24, "  rule: if y is low then y is high", "24:12", "'y' is an output variable: chained outputs used as inputs are not supported yet (antecedents may test input variables only)"},
         {24, "  rule: if x is lo then y is high", "line 24", "in rule 'if x is lo then y is high': column 9: expected a term of input 'x' (known: low, high), found 'lo'"},
         {2, "InputVariable: x extra", "2:18", "expected one variable name after 'InputVariable:', got 'x extra'"},
@@ -487,4 +499,70 @@ TEST_CASE("fll: load_fll names the file", "[fll][errors]") {
         CHECK(error.source() == "/nonexistent/engine.fll");
         CHECK(error.detail() == "cannot open file");
     }
+}
+
+TEST_CASE("fll: the new terms, Function and any read, write and convert to JSON alike", "[fll][roundtrip][function]") {
+    const std::string text = R"(Engine: catalogue
+InputVariable: speed
+  range: 0 10
+  term: slow ZShape 2 6
+  term: fast SShape 4 8 0.9
+  term: mid PiShape 2 4 6 8
+  term: bump Function exp(~((x - 5)^2) / 4)
+  term: high Binary 7 inf
+  term: low Binary 3 -inf
+InputVariable: load
+  range: -1 1
+  term: near Cosine 0 1
+  term: spike Spike 0.5 2
+  term: edge Concave 0.5 1
+  term: band SigmoidDifference -0.5 10 10 0.5
+  term: hump SigmoidProduct -0.5 10 -10 0.5
+OutputVariable: y
+  range: 0 1
+  aggregation: Maximum
+  defuzzifier: Centroid 200
+  default: nan
+  term: a Function x^2
+  term: b Concave 0.6 0.2
+  term: c Cosine 0.5 0.4
+OutputVariable: z
+  range: -100 100
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  default: nan
+  term: f Function speed * load + sin(speed) - 2^-1
+  term: k Constant 3
+RuleBlock:
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: Minimum
+  activation: General
+  rule: if speed is slow or load is near then y is a
+  rule: if speed is fast and load is spike then y is b
+  rule: if speed is mid or speed is bump or load is edge then y is c
+  rule: if speed is high or speed is low then y is b
+  rule: if load is band or load is hump then y is a
+  rule: if speed is any then z is f
+  rule: if speed is not any then z is k
+  rule: if load is any and speed is fast then z is k
+)";
+    const fuzzy::Engine first = fuzzy::load_fll_from_string(text, "catalogue.fll");
+    const std::string written = fuzzy::to_fll(first);
+    INFO(written);
+    CHECK(written.find("term: f Function (((speed * load) + sin(speed)) - (2 ^ (~1)))") != std::string::npos);
+    CHECK(written.find("term: high Binary 7 inf") != std::string::npos);
+    CHECK(written.find("rule: if speed is any then z is f") != std::string::npos);
+    CHECK(written.find("rule: if speed is not any then z is k") != std::string::npos);
+    const fuzzy::Engine second = fuzzy::load_fll_from_string(written, "written.fll");
+    const fuzzy::Engine from_json = fuzzy::load_engine_from_string(fuzzy::to_json(first), "written.json");
+    const auto rows = random_inputs(first, 500);
+    require_identical(first, second, rows);
+    require_identical(first, from_json, rows);
+    CHECK(fuzzy::to_fll(second) == written);
+    // z: "speed is any" fires f fully, the third rule adds k with fast(speed) (0.9 at most).
+    const double speed = 9.0, load = 0.25;
+    const double f = speed * load + std::sin(speed) - 0.5;
+    const double w = 0.9;  // SShape 4 8 at 9 is 1, times the height
+    CHECK(first.evaluate(std::vector<double>{speed, load})[1] == Approx((f + w * 3.0) / (1.0 + w)).epsilon(1e-12));
 }

@@ -6,7 +6,8 @@
 
 namespace fuzzy {
 
-/// A linguistic hedge ("very", "somewhat", "not") that reshapes a membership degree.
+/// A linguistic hedge ("very", "somewhat", "not") that reshapes a membership degree; "any"
+/// maps every degree to 1 and takes no term ("x is any").
 class Hedge {
 public:
     using Function = double (*)(double) noexcept;
@@ -17,6 +18,8 @@ public:
     [[nodiscard]] constexpr std::string_view name() const noexcept { return name_; }
     [[nodiscard]] double operator()(double degree) const noexcept { return function_(degree); }
     [[nodiscard]] constexpr Function function() const noexcept { return function_; }
+    /// True for "any", after which a proposition has no term.
+    [[nodiscard]] constexpr bool is_any() const noexcept { return name_ == "any"; }
     friend bool operator==(const Hedge& a, const Hedge& b) noexcept {
         return a.function_ == b.function_;
     }
@@ -26,7 +29,8 @@ private:
     Function function_;
 };
 
-/// The hedge with that rule-text name, if any ("not", "very", "somewhat").
+/// The hedge with that rule-text name, if any ("not", "very", "somewhat", "extremely",
+/// "seldom", "any").
 [[nodiscard]] std::optional<Hedge> find_hedge(std::string_view name) noexcept;
 [[nodiscard]] std::vector<std::string_view> hedge_names();
 

@@ -53,7 +53,7 @@ struct RuleBlock {
 ///   rule        := "if" antecedent "then" consequent ("and" consequent)* ["with" number]
 ///   antecedent  := conjunction ("or" conjunction)*
 ///   conjunction := primary ("and" primary)*
-///   primary     := "(" antecedent ")" | variable "is" hedge* term
+///   primary     := "(" antecedent ")" | variable "is" hedge* (term | "any")
 ///   consequent  := variable "is" hedge* term
 /// Limits, so that no rule can exhaust the stack: at most 64 nested parentheses and at most
 /// 1024 propositions in an antecedent.

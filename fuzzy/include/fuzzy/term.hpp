@@ -66,6 +66,23 @@ struct NamedTerm {
                                                     double height = 1.0,
                                                     std::size_t input_count = 0);
 
+/// What a term may need from its engine besides its own numbers.
+struct TermContext {
+    /// The engine's input variable names, in input order (a Function refers to them by name).
+    std::span<const std::string> input_names;
+    /// The input count when `input_names` is empty (a Linear term needs input_count + 1 values).
+    std::size_t input_count = 0;
+    /// A Function's formula; must be empty for every other type.
+    std::string_view formula;
+};
+
+/// Builds a term from its type name, its parameters and what it needs of the engine: the
+/// only way to build a Function (whose definition is `context.formula`, with no parameters).
+/// Throws as the overload above; a formula error's detail starts "column N:" (into the formula).
+[[nodiscard]] std::shared_ptr<const Term> make_term(std::string_view type,
+                                                    std::span<const double> parameters,
+                                                    double height, const TermContext& context);
+
 /// The type names `make_term` accepts, in registry order.
 [[nodiscard]] std::vector<std::string_view> term_type_names();
 

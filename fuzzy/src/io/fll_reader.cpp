@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <span>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -122,6 +123,7 @@ struct RawTerm {
     Token name;
     Token type;
     std::vector<Token> parameters;
+    std::string rest;  ///< the text after the type, as written: a Function's formula
 };
 
 struct RawDefuzzifier {
@@ -417,6 +419,7 @@ private:
             term.name = tokens[0];
             term.type = tokens[1];
             term.parameters.assign(tokens.begin() + 2, tokens.end());
+            if (tokens.size() > 2) term.rest = entry.value.substr(tokens[2].column - entry.value_column);
             check_term_type(term);
             variable.terms.push_back(std::move(term));
         } else if (variable.output && key == "aggregation") {
@@ -500,7 +503,7 @@ private:
     // ---- building ----------------------------------------------------------------------
 
     std::vector<NamedTerm> build_terms(const RawVariable& variable, const std::string& pointer,
-                                       std::size_t input_count) {
+                                       std::span<const std::string> input_names) {
         std::vector<NamedTerm> terms;
         std::map<std::string, std::size_t, std::less<>> seen;
         for (std::size_t t = 0; t < variable.terms.size(); ++t) {
@@ -515,7 +518,7 @@ private:
                      "duplicate term name '" + raw.name.text + "' in variable '" + variable.name.text +
                          "' (first at line " + std::to_string(it->second) + ")");
             }
-            terms.push_back({raw.name.text, build_shape(raw, input_count)});
+            terms.push_back({raw.name.text, build_shape(raw, input_names)});
         }
         return terms;
     }
@@ -541,10 +544,12 @@ private:
         }
     }
 
-    std::shared_ptr<const Term> build_shape(const RawTerm& raw, std::size_t input_count) {
+    std::shared_ptr<const Term> build_shape(const RawTerm& raw, std::span<const std::string> input_names) {
         // check_term_type() made sure the type is one of fuzzylite's and one of ours.
         const auto fuzzylite = std::find_if(kFuzzyliteTerms.begin(), kFuzzyliteTerms.end(),
                                             [&](const FuzzyliteTerm& t) { return t.name == raw.type.text; });
+        if (fuzzylite->name == "Function") return build_function(raw, input_names);
+        const std::size_t input_count = input_names.size();
         std::vector<double> values;
         for (std::size_t p = 0; p < raw.parameters.size(); ++p) {
             values.push_back(number(raw.line, raw.parameters[p], "parameter " + std::to_string(p + 1) + " of " + raw.type.text));
@@ -588,6 +593,43 @@ private:
             return make_term(raw.type.text, values, height, input_count);
         } catch (const Error& error) {
             fail(raw.line, first_column, error.detail());
+        }
+    }
+
+    /// A Function's formula is the rest of the line; its errors point into it.
+    std::shared_ptr<const Term> build_function(const RawTerm& raw, std::span<const std::string> input_names) {
+        const std::size_t first_column = raw.parameters.empty() ? raw.type.column : raw.parameters[0].column;
+        TermContext context;
+        context.input_names = input_names;
+        context.formula = raw.rest;
+        if (raw.rest.empty()) fail(raw.line, raw.type.column + raw.type.text.size(), "expected a formula after Function");
+        try {
+            return make_term("Function", {}, 1.0, context);
+        } catch (const Error& error) {
+            // "column N: ..." counts from the formula's first character.
+            const std::string& detail = error.detail();
+            std::size_t column = 0;
+            const std::string_view prefix = "column ";
+            if (detail.rfind(prefix, 0) == 0) {
+                const char* begin = detail.data() + prefix.size();
+                const char* end = detail.data() + detail.size();
+                const auto [ptr, ec] = std::from_chars(begin, end, column);
+                if (ec == std::errc() && ptr + 2 <= end && ptr[0] == ':' && ptr[1] == ' ') {
+                    const std::string rest(ptr + 2, end);
+                    // fuzzylite lets a Function read output variables; we do not (yet).
+                    for (const RawVariable& variable : variables_) {
+                        if (!variable.output) continue;
+                        const std::string name = "found '" + variable.name.text + "'";
+                        if (rest.size() >= name.size() && rest.compare(rest.size() - name.size(), name.size(), name) == 0) {
+                            fail(raw.line, first_column + column - 1,
+                                 "'" + variable.name.text + "' is an output variable: a Function reading "
+                                 "outputs (a chained engine) is not supported yet");
+                        }
+                    }
+                    fail(raw.line, first_column + column - 1, rest);
+                }
+            }
+            fail(raw.line, first_column, detail);
         }
     }
 
@@ -654,8 +696,10 @@ private:
         locations_.emplace_back("/outputs", root);
         locations_.emplace_back("/rule_blocks", root);
 
-        std::size_t input_count = 0;
-        for (const RawVariable& variable : variables_) input_count += variable.output ? 0 : 1;
+        std::vector<std::string> input_names;
+        for (const RawVariable& variable : variables_) {
+            if (!variable.output) input_names.push_back(variable.name.text);
+        }
 
         std::map<std::string, std::size_t, std::less<>> names;  // variable name -> line
         std::map<std::string, const RawVariable*, std::less<>> by_name;
@@ -682,7 +726,7 @@ private:
                 input.description = variable.description;
                 input.range = *variable.range;
                 input.lock_range = variable.lock_range;
-                input.terms = build_terms(variable, pointer, input_count);
+                input.terms = build_terms(variable, pointer, input_names);
                 definition.inputs.push_back(std::move(input));
                 continue;
             }
@@ -695,7 +739,7 @@ private:
             if (variable.default_line != 0) locations_.emplace_back(pointer + "/default", at(variable.default_line, 1));
             locations_.emplace_back(pointer + "/defuzzifier",
                                     at(variable.defuzzifier_line != 0 ? variable.defuzzifier_line : variable.line, 1));
-            output.terms = build_terms(variable, pointer, input_count);
+            output.terms = build_terms(variable, pointer, input_names);
             output.defuzzifier = build_defuzzifier(variable);
             if (variable.aggregation) {
                 output.aggregation = *variable.aggregation;
@@ -768,9 +812,6 @@ private:
                 if (word.text == "or" && !block.disjunction) {
                     fail(rule.line, word.column,
                          "the rule uses 'or' but the rule block has no disjunction (disjunction: none)");
-                }
-                if (word.text == "any" && w > 0 && (words[w - 1].text == "is" || is_hedge_word(words[w - 1].text))) {
-                    fail(rule.line, word.column, "the hedge 'any' is not supported yet");
                 }
             }
             if (w + 1 < words.size() && words[w + 1].text == "is") {

@@ -16,6 +16,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/rule.hpp"
 #include "fuzzy/term.hpp"
+#include "fuzzy/term/function.hpp"
 #include "fuzzy/variable.hpp"
 #include "io/fuzzylite_names.hpp"
 
@@ -142,10 +143,15 @@ void property(std::string& out, std::string_view key, std::string_view value) {
     out.append(kIndent).append(key).append(": ").append(value).append("\n");
 }
 
-void write_terms(std::string& out, const std::vector<NamedTerm>& terms, const std::string& source) {
+void write_terms(std::string& out, const std::vector<NamedTerm>& terms, const std::string& source,
+                 std::span<const std::string> input_names) {
     for (const NamedTerm& named : terms) {
         const Term& term = *named.shape;
         std::string value = named.name;
+        if (const auto* function = dynamic_cast<const FunctionTerm*>(&term)) {
+            property(out, "term", value + " Function " + function->canonical_formula(input_names));
+            continue;
+        }
         value.append(" ").append(fuzzylite_name(term.type_name(), kTerms, "term type", source));
         const std::vector<double> parameters = term.parameters();
         if (!parameters.empty()) value.append(" ").append(format_numbers(parameters));
@@ -206,6 +212,10 @@ std::string to_fll(const Engine& engine) {
         rename_terms(output);
     }
 
+    // A Function's formula names inputs by index, so it is written with the new names.
+    std::vector<std::string> input_names;
+    for (const InputVariable& input : inputs) input_names.push_back(input.name);
+
     std::string out;
     std::set<std::string> engine_names;
     section(out, "Engine", valid_name(engine.name(), engine_names));
@@ -217,7 +227,7 @@ std::string to_fll(const Engine& engine) {
         property(out, "enabled", "true");
         property(out, "range", format_number(input.range.min) + ' ' + format_number(input.range.max));
         property(out, "lock-range", input.lock_range ? "true" : "false");
-        write_terms(out, input.terms, source);
+        write_terms(out, input.terms, source, input_names);
     }
 
     for (const OutputVariable& output : outputs) {
@@ -235,7 +245,7 @@ std::string to_fll(const Engine& engine) {
                  output.defuzzifier ? defuzzifier_line(*output.defuzzifier, source) : "none");
         property(out, "default", format_number(output.default_value));
         property(out, "lock-previous", "false");
-        write_terms(out, output.terms, source);
+        write_terms(out, output.terms, source, input_names);
     }
 
     std::set<std::string> block_names;

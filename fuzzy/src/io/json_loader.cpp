@@ -7,7 +7,9 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <span>
 #include <sstream>
+#include <string>
 
 #include "fuzzy/term/constant.hpp"
 #include "io/json_reader.hpp"
@@ -33,32 +35,50 @@ Range read_range(const JsonNode& node) {
     return Range{node.at(std::size_t{0}).as_number(), node.at(std::size_t{1}).as_number()};
 }
 
-std::vector<NamedTerm> read_terms(const JsonNode& node, std::size_t input_count) {
+std::vector<NamedTerm> read_terms(const JsonNode& node, std::span<const std::string> input_names) {
     std::vector<NamedTerm> terms;
     const std::size_t count = node.array_size();
     for (std::size_t t = 0; t < count; ++t) {
         const JsonNode term = node.at(t);
-        term.expect_object({"name", "type", "parameters", "height"});
+        term.expect_object({"name", "type", "parameters", "height", "formula"});
         NamedTerm named;
         named.name = term.at("name").as_string();
         const JsonNode type = term.at("type");
-        const JsonNode parameters = term.at("parameters");
+        const std::string type_name = type.as_string();
+        // A Function is defined by its formula; every other type by its parameters.
+        const bool function = type_name == "Function";
         std::vector<double> values;
-        const std::size_t n = parameters.array_size();
-        for (std::size_t p = 0; p < n; ++p) values.push_back(parameters.at(p).as_number());
+        if (!function || term.has("parameters")) {
+            const JsonNode parameters = term.at("parameters");
+            const std::size_t n = parameters.array_size();
+            for (std::size_t p = 0; p < n; ++p) values.push_back(parameters.at(p).as_number());
+        }
         double height = 1.0;
         if (term.has("height")) {
             const JsonNode height_node = term.at("height");
             height = height_node.as_number();
             if (!(height >= 0.0 && height <= 1.0)) height_node.fail("term height must lie in [0, 1]");
         }
-        const std::string type_name = type.as_string();
-        // Unknown types point at "type", bad parameters at "parameters".
+        std::string formula;
+        if (function) {
+            formula = term.at("formula").as_string();
+        } else if (term.has("formula")) {
+            term.at("formula").fail("only a Function term has a formula");
+        }
+        TermContext context;
+        context.input_names = input_names;
+        context.formula = formula;
+        const auto build = [&] { return make_term(type_name, values, height, context); };
+        // Unknown types point at "type", bad parameters at "parameters" (a Function's at "formula").
         const auto known_types = term_type_names();
         if (std::find(known_types.begin(), known_types.end(), type_name) == known_types.end()) {
-            at_node(type, [&] { return make_term(type_name, values, height, input_count); });
+            at_node(type, build);
         }
-        named.shape = at_node(parameters, [&] { return make_term(type_name, values, height, input_count); });
+        if (function && !term.has("parameters")) {
+            named.shape = at_node(term.at("formula"), build);
+        } else {
+            named.shape = at_node(term.at("parameters"), build);
+        }
         terms.push_back(std::move(named));
     }
     return terms;
@@ -75,7 +95,7 @@ std::shared_ptr<const Defuzzifier> read_defuzzifier(const JsonNode& node) {
     return at_node(type, [&] { return make_defuzzifier(type.as_string(), resolution); });
 }
 
-InputVariable read_input(const JsonNode& node, std::size_t input_count) {
+InputVariable read_input(const JsonNode& node, std::span<const std::string> input_names) {
     node.expect_object({"name", "unit", "range", "lock_range", "terms"});
     InputVariable input;
     input.name = node.at("name").as_string();
@@ -83,11 +103,11 @@ InputVariable read_input(const JsonNode& node, std::size_t input_count) {
     input.description = node.string_or("description", "");
     input.range = read_range(node.at("range"));
     input.lock_range = node.bool_or("lock_range", false);
-    input.terms = read_terms(node.at("terms"), input_count);
+    input.terms = read_terms(node.at("terms"), input_names);
     return input;
 }
 
-OutputVariable read_output(const JsonNode& node, std::size_t input_count) {
+OutputVariable read_output(const JsonNode& node, std::span<const std::string> input_names) {
     node.expect_object({"name", "unit", "range", "lock_range", "default", "aggregation", "defuzzifier", "terms"});
     OutputVariable output;
     output.name = node.at("name").as_string();
@@ -103,7 +123,7 @@ OutputVariable read_output(const JsonNode& node, std::size_t input_count) {
         output.aggregation = at_node(aggregation, [&] { return find_snorm(aggregation.as_string()); });
     }
     output.defuzzifier = read_defuzzifier(node.at("defuzzifier"));
-    output.terms = node.has("terms") ? read_terms(node.at("terms"), input_count) : std::vector<NamedTerm>{};
+    output.terms = node.has("terms") ? read_terms(node.at("terms"), input_names) : std::vector<NamedTerm>{};
     return output;
 }
 
@@ -307,10 +327,16 @@ EngineDefinition read_definition(const nlohmann::json& document, const std::stri
     definition.description = root.string_or("description", "");
     const JsonNode inputs = root.at("inputs");
     const std::size_t input_count = inputs.array_size();
-    for (std::size_t i = 0; i < input_count; ++i) definition.inputs.push_back(read_input(inputs.at(i), input_count));
+    // Names first: a Function term may refer to any input, also to later ones.
+    std::vector<std::string> input_names;
+    for (std::size_t i = 0; i < input_count; ++i) {
+        const JsonNode input = inputs.at(i);
+        input_names.push_back(input.has("name") ? input.at("name").as_string() : std::string());
+    }
+    for (std::size_t i = 0; i < input_count; ++i) definition.inputs.push_back(read_input(inputs.at(i), input_names));
     const JsonNode outputs = root.at("outputs");
     const std::size_t output_count = outputs.array_size();
-    for (std::size_t o = 0; o < output_count; ++o) definition.outputs.push_back(read_output(outputs.at(o), input_count));
+    for (std::size_t o = 0; o < output_count; ++o) definition.outputs.push_back(read_output(outputs.at(o), input_names));
     const JsonNode blocks = root.at("rule_blocks");
     const std::size_t block_count = blocks.array_size();
     for (std::size_t b = 0; b < block_count; ++b) definition.rule_blocks.push_back(read_block(blocks.at(b), definition));

@@ -1,8 +1,10 @@
+#include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
 
 #include "fuzzy/io/json_loader.hpp"
+#include "fuzzy/term/function.hpp"
 
 namespace fuzzy {
 namespace {
@@ -10,9 +12,17 @@ namespace {
 nlohmann::json terms_json(const std::vector<NamedTerm>& terms) {
     nlohmann::json array = nlohmann::json::array();
     for (const NamedTerm& term : terms) {
-        nlohmann::json object{{"name", term.name},
-                              {"type", std::string(term.shape->type_name())},
-                              {"parameters", term.shape->parameters()}};
+        nlohmann::json object{{"name", term.name}, {"type", std::string(term.shape->type_name())}};
+        if (const auto* function = dynamic_cast<const FunctionTerm*>(term.shape.get())) {
+            object["formula"] = function->formula();
+        } else {
+            std::vector<double> parameters = term.shape->parameters();
+            // JSON has no infinity, and only the side of a Binary's direction matters.
+            if (term.shape->type_name() == "Binary" && std::isinf(parameters[1])) {
+                parameters[1] = parameters[0] + std::copysign(std::max(1.0, std::abs(parameters[0])), parameters[1]);
+            }
+            object["parameters"] = std::move(parameters);
+        }
         if (term.shape->height() != 1.0) object["height"] = term.shape->height();
         array.push_back(std::move(object));
     }

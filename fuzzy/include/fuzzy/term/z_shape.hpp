@@ -1,0 +1,31 @@
+#pragma once
+
+#include <memory>
+#include <span>
+
+#include "fuzzy/term.hpp"
+
+namespace fuzzy {
+
+/// 1 up to `start`, 0 from `end`, two quadratic arcs between meeting at 0.5 at the midpoint (fuzzylite's ZShape, MATLAB's zmf); start < end.
+class ZShapeTerm final : public Term {
+public:
+    ZShapeTerm(double start, double end, double height = 1.0) noexcept;
+
+    /// Validates the parameters (start, end) and builds the term; throws
+    /// `fuzzy::Error` saying what is wrong.
+    [[nodiscard]] static std::shared_ptr<const Term> create(std::span<const double> parameters,
+                                                            double height);
+
+    [[nodiscard]] std::string_view type_name() const noexcept override { return "ZShape"; }
+    [[nodiscard]] double membership(double x) const noexcept override;
+    [[nodiscard]] std::vector<double> parameters() const override;
+    [[nodiscard]] double start() const noexcept { return start_; }
+    [[nodiscard]] double end() const noexcept { return end_; }
+
+private:
+    double start_;  ///< where the fall begins (degree 1)
+    double end_;  ///< where the fall ends (degree 0)
+};
+
+}  // namespace fuzzy

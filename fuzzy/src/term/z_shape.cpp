@@ -1,0 +1,37 @@
+#include "fuzzy/term/z_shape.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "term/parameter_check.hpp"
+
+namespace fuzzy {
+
+ZShapeTerm::ZShapeTerm(double start, double end, double height) noexcept
+    : Term(height), start_(start), end_(end) {}
+
+std::shared_ptr<const Term> ZShapeTerm::create(std::span<const double> p, double height) {
+    detail::expect_parameters("ZShape", p, 2, "start end");
+    if (!(p[0] < p[1])) detail::parameter_error("ZShape needs start < end");
+    return std::make_shared<ZShapeTerm>(p[0], p[1], height);
+}
+
+// fuzzylite's branches: the midpoint belongs to the upper arc, so it is exactly 0.5.
+double ZShapeTerm::membership(double x) const noexcept {
+    if (std::isnan(x)) return std::numeric_limits<double>::quiet_NaN();
+    if (x <= start_) return height();
+    const double width = end_ - start_;
+    if (x <= 0.5 * (start_ + end_)) {
+        const double t = (x - start_) / width;
+        return height() * (1.0 - 2.0 * t * t);
+    }
+    if (x < end_) {
+        const double t = (x - end_) / width;
+        return height() * (2.0 * t * t);
+    }
+    return 0.0;
+}
+
+std::vector<double> ZShapeTerm::parameters() const { return {start_, end_}; }
+
+}  // namespace fuzzy
