@@ -102,9 +102,9 @@ TEST_CASE("fll cli: convert to stdout needs --to, and errors name the FLL line",
     CHECK(to_stdout.status == 0);
     CHECK(to_stdout.out.rfind("Engine: ", 0) == 0);
     const RunResult broken = fuzzy_tool({"convert", "--from", "fll", "-", "out.json"},
-                                        "Engine: x\nInputVariable: a\n  range: 0 1\n  term: t ZShape 0 1\n");
+                                        "Engine: x\nInputVariable: a\n  range: 0 1\n  term: t ZShape 1 0\n");
     CHECK(broken.status == 2);
     REQUIRE(lines_of(broken.err).size() == 1);
-    CHECK(contains(broken.err, "fuzzy: <stdin>:4:11: term type 'ZShape' is not supported yet"));
+    CHECK(contains(broken.err, "fuzzy: <stdin>:4:18: ZShape needs start < end"));
     CHECK_FALSE(std::filesystem::exists("out.json"));
 }
