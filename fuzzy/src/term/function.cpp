@@ -351,7 +351,7 @@ private:
 
 }  // namespace
 
-FunctionTerm::FunctionTerm(std::string formula, std::vector<Instruction> code, bool uses_x) noexcept
+FunctionTerm::FunctionTerm(std::string formula, std::vector<Instruction> code, bool uses_x)
     : formula_(std::move(formula)), code_(std::move(code)), uses_x_(uses_x) {}
 
 std::shared_ptr<const Term> FunctionTerm::create(std::string_view formula,

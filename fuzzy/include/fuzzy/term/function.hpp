@@ -40,7 +40,7 @@ public:
     /// Deepest nesting of parentheses, calls, unary signs and right operands of `^` accepted.
     static constexpr std::size_t kMaxDepth = 64;
 
-    FunctionTerm(std::string formula, std::vector<Instruction> code, bool uses_x) noexcept;
+    FunctionTerm(std::string formula, std::vector<Instruction> code, bool uses_x);
 
     /// Parses and compiles `formula` against the engine's `input_names` (in input order);
     /// throws `fuzzy::Error` whose detail starts "column N:" (1-based, into the formula) and
