@@ -121,7 +121,7 @@ const Example kExamples[] = {
     {"hybrid/tipper", 1e-8, "9-decimal .fld; tip slope up to ~6 per input, 2 inputs", nullptr},
     {"mamdani/ObstacleAvoidance", 2e-9, "9-decimal .fld; Ramp slopes 1, Centroid 100", nullptr},
     {"mamdani/SimpleDimmer", 5e-9, "9-decimal .fld; triangles of slope 4, Centroid 200", nullptr},
-    {"mamdani/AllTerms", 5e-9, "9-decimal .fld; all 20 term types of one input, Centroid 200", nullptr},
+    {"mamdani/AllTerms", 5e-9, "9-decimal .fld; 20 terms of 16 types, Centroid 200", nullptr},
     // fuzzylite fires a rule only when its activation exceeds 1e-6 (Op::isGt with tolerance);
     // this library fires every nonzero one. Here rule 4 reaches ~1e-7 (a product of two
     // "not extremely" degrees), which EinsteinSum aggregation adds to the set: up to 7.1e-6.
