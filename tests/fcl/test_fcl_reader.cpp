@@ -519,6 +519,33 @@ TEST_CASE("fcl: an operator left out is an error only where a rule needs it", "[
     CHECK(error.detail() == "the rule uses 'and' but the rule block has no AND operator (e.g. 'AND : MIN;')");
 }
 
+TEST_CASE("fcl: truncated and mutated files give errors, never crashes", "[fcl][errors]") {
+    // Every prefix of a good file, and seeded single-byte mutations: each either loads or
+    // throws fuzzy::Error with a line:column or rule location.
+    std::size_t errors = 0;
+    const auto attempt = [&](const std::string& text) {
+        try {
+            (void)fuzzy::load_fcl_from_string(text, "cut.fcl");
+        } catch (const fuzzy::Error& error) {
+            ++errors;
+            CHECK(!error.location().empty());
+            CHECK(!error.detail().empty());
+        }
+    };
+    for (std::size_t n = 0; n < kGood.size(); ++n) attempt(kGood.substr(0, n));
+    std::mt19937_64 generator(20261214);
+    const std::string alphabet = "();:=.,|*/ \n0-9eAZaz_\t";
+    std::uniform_int_distribution<std::size_t> position(0, kGood.size() - 1);
+    std::uniform_int_distribution<std::size_t> pick(0, alphabet.size() - 1);
+    for (int i = 0; i < 2000; ++i) {
+        std::string text = kGood;
+        text[position(generator)] = alphabet[pick(generator)];
+        attempt(text);
+    }
+    // Most prefixes lack END_FUNCTION_BLOCK; the last complete one is kGood minus its newline.
+    CHECK(errors >= kGood.size() - 1);
+}
+
 TEST_CASE("fcl: load_fcl names the file", "[fcl][errors]") {
     try {
         (void)fuzzy::load_fcl("/nonexistent/engine.fcl");
