@@ -149,10 +149,11 @@ struct Example {
 // ours, sample 100 points). Every FCL twin has the same numbers as its FLL twin, so the FCL
 // reading must equal our FLL reading exactly once the FLL's resolution is set to 100 (checked
 // below), and where the FLL says 100 (or nothing) the .fld tolerances are the FLL suite's
-// (9-decimal .fld times the output's slope, see tests/fll/test_fll_reader.cpp). Two FLL twins
+// (9-decimal .fld times the output's slope, see tests/fll/test_fll_reader.cpp). Four FLL twins
 // say Centroid 200, which the FCL cannot carry: fuzzylite evaluating those FCL files
-// (`fuzzylite -i X.fcl -of fld -d inputs -decimals 9`) differs from the .fld by 0.0027413 and
-// 4.3627e-05, the very amounts ours does, so the tolerance is that, rounded up.
+// (`fuzzylite -i X.fcl -of fld -d inputs -decimals 9`) differs from the .fld by 0.0027413,
+// 4.3627e-05, 0.0047034 and 0.00090942, the very amounts ours does, so the tolerance is that,
+// rounded up.
 const Example kExamples[] = {
     {"hybrid/ObstacleAvoidance", 2e-9, "9-decimal .fld; Ramp slopes 1, Centroid 100", nullptr},
     {"hybrid/tipper", 1e-8, "9-decimal .fld; tip slope up to ~6 per input, 2 inputs", nullptr},
@@ -164,17 +165,19 @@ const Example kExamples[] = {
     {"takagi-sugeno/octave/cubic_approximator", 1e-7, "9-decimal .fld; slope of x^3 up to 75 (+ blending)", nullptr},
     {"takagi-sugeno/octave/heart_disease_risk", 2e-9, "9-decimal .fld; slopes ~0.5 per input", nullptr},
     {"takagi-sugeno/octave/linear_tip_calculator", 1e-8, "9-decimal .fld; tip slope up to ~1.25 per input", nullptr},
+    {"mamdani/AllTerms", 5e-3, "FCL has no resolution: Centroid 100, the .fld's 200 (fuzzylite on the FCL: 4.7e-03)", nullptr},
+    {"mamdani/octave/investment_portfolio", 1e-3, "FCL has no resolution: Centroid 100, the .fld's 200 (fuzzylite on the FCL: 9.1e-04)", nullptr},
     // Unsupported, as in FLL: the table stays honest by asserting the exact error.
-    {"mamdani/AllTerms", -1, "16:13", "term type 'ZShape' is not supported yet"},
+
     {"mamdani/Laundry", -1, "54:15",
      "'Detergent' is an output variable: chained outputs used as inputs are not supported yet"},
-    {"mamdani/SimpleDimmerChained", -1, "33:15", "term type 'Cosine' is not supported yet"},
-    {"mamdani/SimpleDimmerInverse", -1, "33:15", "term type 'Cosine' is not supported yet"},
-    {"mamdani/octave/investment_portfolio", -1, "16:17", "term type 'ZShape' is not supported yet"},
+    {"mamdani/SimpleDimmerChained", -1, "46:15", "'Power' is an output variable: chained outputs used as inputs"},
+    {"mamdani/SimpleDimmerInverse", -1, "46:15", "'Power' is an output variable: chained outputs used as inputs"},
+
     {"takagi-sugeno/approximation", -1, "40:20", "DEFAULT := value | NC (no change: keep the previous output)"},
     {"takagi-sugeno/octave/sugeno_tip_calculator", -1, "57:104",
      "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on"},
-    {"tsukamoto/tsukamoto", -1, "43:13", "term type 'ZShape' is not supported yet"},
+    {"tsukamoto/tsukamoto", -1, "28:12", "COGS on term 'b' (Ramp, line 25) means Tsukamoto inference"},
 };
 
 #ifdef FUZZY_FCL_EXAMPLES_DIR
@@ -446,6 +449,20 @@ TEST_CASE("fcl: the standard's forms, jFuzzyLogic's names, comments and any case
     CHECK(engine.evaluate(std::vector<double>{0.5, 0.0})[0] == 3.0);
 }
 
+TEST_CASE("fcl: a Function term reads its formula to ';' and writes it back", "[fcl]") {
+    std::string text = with_line(19, "  TERM low := 0;");
+    text = text.substr(0, text.find("  TERM high := Triangle 0 1 1;\n  METHOD")) +
+           "  TERM high := Function 0.5 * x + 0.25;\n  METHOD : COGS;\n" + text.substr(text.find("  DEFAULT"));
+    // A Takagi-Sugeno consequent of the input x: at x = 0 only rule 1 fires, y = high(0) = 0.25.
+    const fuzzy::Engine engine = fuzzy::load_fcl_from_string(text, "f.fcl");
+    CHECK(engine.evaluate(std::vector<double>{0.0})[0] == Approx(0.25));
+    CHECK(engine.outputs()[0].terms[1].shape->type_name() == "Function");
+    const std::string written = fuzzy::to_fcl(engine);
+    CHECK(written.find("TERM high := Function ") != std::string::npos);
+    const fuzzy::Engine back = fuzzy::load_fcl_from_string(written, "back.fcl");
+    require_identical(engine, back, random_inputs(engine, 200));
+}
+
 // ---- (c) malformed files name line:column ---------------------------------------------------
 
 TEST_CASE("fcl: malformed files give errors naming line:column", "[fcl][errors]") {
@@ -468,14 +485,14 @@ TEST_CASE("fcl: malformed files give errors naming line:column", "[fcl][errors]"
         {12, "  RANGE (0 .. 1);", "12:9", "expected ':=' after RANGE, got '('"},
         {13, "  TERM low := Triangle 0 0;", "13:24", "Triangle expects 3 parameters (vertexA vertexB vertexC) and an optional height, got 2"},
         {13, "  TERM low := Triangel 0 0 1;", "13:15", "unknown term type 'Triangel' (expected a number, a point list '(x, y) ...', or one of fuzzylite's: Bell, Binary, Concave, Constant, Cosine, Discrete, Function, Gaussian, GaussianProduct, Linear, PiShape, Ramp, Rectangle, SShape, Sigmoid, SigmoidDifference, SigmoidProduct, Spike, Trapezoid, Triangle, ZShape)"},
-        {13, "  TERM low := Spike 0 1;", "13:15", "term type 'Spike' is not supported yet (supported: Bell, Constant, Discrete, Gaussian, GaussianProduct, Linear, Ramp, Rectangle, Sigmoid, Trapezoid, Triangle)"},
+        {13, "  TERM low := Function x ^;", "13:24", "column 4: expected a number, a variable, a function or '(', found the end of the formula"},
         {13, "  TERM low := (0, 0) (1 1);", "13:25", "expected ',' between a point's x and y, got '1'"},
         {14, "  TERM low := Triangle 0 1 1;", "14:8", "duplicate term name 'low' in variable 'x' (first at line 13)"},
         {14, "  COLOUR : red;", "14:3", "expected TERM, RANGE, LOCK, ENABLED or END_FUZZIFY, got 'COLOUR'"},
         {14, "  ENABLED : FALSE;", "14:13", "disabled variables (ENABLED : FALSE) are not supported yet; remove the variable or enable it"},
         {14, "  RANGE := (0 .. 2);", "14:3", "'RANGE' given twice (first at line 12)"},
         {21, "  METHOD : MIDDLE;", "21:12", "unknown defuzzification METHOD 'MIDDLE' (expected one of: COG, COA, MM, LM, RM, COGS, COGSS, or fuzzylite's class names)"},
-        {21, "  METHOD : COGS;", "21:12", "COGS on term 'low' (Triangle, line 19) means Tsukamoto inference, which is not supported yet (supported: Takagi-Sugeno, with Constant or Linear terms)"},
+        {21, "  METHOD : COGS;", "21:12", "COGS on term 'low' (Triangle, line 19) means Tsukamoto inference, which is not supported yet (supported: Takagi-Sugeno, with Constant, Linear or Function terms)"},
         {21, "", "17:1", "output 'y' needs a METHOD (e.g. 'METHOD : COG;' or 'METHOD : COGS;')"},
         {22, "  ACCU : MAXIMAL;", "22:10", "unknown s-norm 'MAXIMAL' after ACCU (expected one of: MAX, ASUM, PROBOR, BSUM, DSUM, ESUM, HSUM, NMAX, NSUM, SUM, or fuzzylite's class names)"},
         {22, "", "21:12", "output 'y' uses COG, which needs an aggregation: add 'ACCU : MAX;' (or another s-norm) to its DEFUZZIFY block"},

@@ -344,6 +344,7 @@ struct RawTerm {
     std::string type_name;  ///< fuzzylite's class name
     std::vector<Token> parameters;
     std::size_t first_column = 0;
+    std::string formula;  ///< a Function's, as written
 };
 
 struct RawVariable {
@@ -696,8 +697,15 @@ private:
                             "or one of fuzzylite's: " + join(all) + ")");
             }
             if (raw.type_name == "Function") {
-                (void)lexer_.until_semicolon();
-                fail(first, "term type 'Function' is not supported yet");
+                // The formula is the rest of the statement; its errors point into it.
+                const Token start = lexer_.peek();
+                raw.first_column = start.column;
+                std::string formula = lexer_.until_semicolon();
+                while (!formula.empty() && (formula.front() == ' ' || formula.front() == '\t')) formula.erase(0, 1);
+                while (!formula.empty() && std::isspace(static_cast<unsigned char>(formula.back())) != 0) formula.pop_back();
+                if (formula.empty()) fail(start, "expected a formula after Function");
+                raw.formula = formula;
+                raw.type.line = start.line;
             }
             if (!contains(term_type_names(), raw.type_name)) {
                 std::vector<std::string_view> supported;
@@ -706,7 +714,7 @@ private:
                 }
                 fail(first, "term type '" + raw.type_name + "' is not supported yet (supported: " + join(supported) + ")");
             }
-            while (true) {
+            while (raw.type_name != "Function") {
                 const Token parameter = lexer_.peek();
                 if (parameter.kind != Token::Kind::word) break;
                 (void)lexer_.next();
@@ -793,6 +801,20 @@ private:
     }
 
     std::shared_ptr<const Term> build_shape(const RawTerm& raw, std::size_t input_count) const {
+        if (raw.type_name == "Function") {
+            std::vector<std::string> input_names;
+            for (const RawVariable& variable : variables_) {
+                if (!variable.output) input_names.push_back(variable.name.text);
+            }
+            TermContext context;
+            context.input_names = input_names;
+            context.formula = raw.formula;
+            try {
+                return make_term("Function", {}, 1.0, context);
+            } catch (const Error& error) {
+                fail(raw.type.line, raw.first_column, error.detail());
+            }
+        }
         std::vector<double> values;
         for (const Token& parameter : raw.parameters) values.push_back(number_of(parameter));
         const auto fuzzylite = std::find_if(kTermClasses.begin(), kTermClasses.end(),
@@ -883,14 +905,14 @@ private:
         const std::string& type = variable.method_name;
         try {
             if (type == "WeightedAverage" || type == "WeightedSum") {
-                // fuzzylite reads COGS as Automatic: Constant and Linear terms are Takagi-Sugeno,
-                // any other term makes the output Tsukamoto, which we lack.
+                // fuzzylite reads COGS as Automatic: Constant, Linear and Function terms are
+                // Takagi-Sugeno, any other term makes the output Tsukamoto, which we lack.
                 for (const RawTerm& term : variable.terms) {
-                    if (term.type_name != "Constant" && term.type_name != "Linear") {
+                    if (term.type_name != "Constant" && term.type_name != "Linear" && term.type_name != "Function") {
                         fail(*variable.method,
                              variable.method->text + " on term '" + term.name.text + "' (" + term.type_name + ", line " +
                                  std::to_string(term.name.line) + ") means Tsukamoto inference, which is not supported "
-                                 "yet (supported: Takagi-Sugeno, with Constant or Linear terms)");
+                                 "yet (supported: Takagi-Sugeno, with Constant, Linear or Function terms)");
                     }
                 }
                 return make_defuzzifier(type, 0);

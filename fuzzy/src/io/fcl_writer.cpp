@@ -16,6 +16,7 @@
 #include "fuzzy/io/fll_reader.hpp"
 #include "fuzzy/rule.hpp"
 #include "fuzzy/term.hpp"
+#include "fuzzy/term/function.hpp"
 #include "fuzzy/variable.hpp"
 
 namespace fuzzy {
@@ -95,9 +96,14 @@ std::string comment(std::string_view text) {
 
 void line(std::string& out, std::string_view text) { out.append(kIndent).append(text).append("\n"); }
 
-void write_terms(std::string& out, const std::vector<NamedTerm>& terms, const std::string& source) {
+void write_terms(std::string& out, const std::vector<NamedTerm>& terms, const std::string& source,
+                 std::span<const std::string> input_names) {
     for (const NamedTerm& named : terms) {
         const Term& term = *named.shape;
+        if (const auto* function = dynamic_cast<const FunctionTerm*>(&term)) {
+            line(out, "TERM " + named.name + " := Function " + function->canonical_formula(input_names) + ";");
+            continue;
+        }
         const std::string_view type = term.type_name();
         bool known = false;
         for (const std::string_view name : kTerms) known = known || name == type;
@@ -144,6 +150,8 @@ std::string to_fcl(const Engine& engine) {
     const std::string& source = engine.source();
     const std::vector<InputVariable>& inputs = engine.inputs();
     const std::vector<OutputVariable>& outputs = engine.outputs();
+    std::vector<std::string> input_names;
+    for (const InputVariable& input : inputs) input_names.push_back(input.name);
     std::string out;
     out += "FUNCTION_BLOCK " + engine.name() + "\n";
     if (!engine.description().empty()) out += comment(engine.description()) + "\n";
@@ -158,7 +166,7 @@ std::string to_fcl(const Engine& engine) {
         out += "\nFUZZIFY " + input.name + "\n";
         if (!input.description.empty()) line(out, comment(input.description));
         line(out, "RANGE := (" + format_number(input.range.min) + " .. " + format_number(input.range.max) + ");");
-        write_terms(out, input.terms, source);
+        write_terms(out, input.terms, source, input_names);
         // Not in fuzzylite 6's FCL (it rejects LOCK here), but dropping it would change the outputs.
         if (input.lock_range) line(out, "LOCK : RANGE;");
         out += "END_FUZZIFY\n";
@@ -168,7 +176,7 @@ std::string to_fcl(const Engine& engine) {
         out += "\nDEFUZZIFY " + output.name + "\n";
         if (!output.description.empty()) line(out, comment(output.description));
         line(out, "RANGE := (" + format_number(output.range.min) + " .. " + format_number(output.range.max) + ");");
-        write_terms(out, output.terms, source);
+        write_terms(out, output.terms, source, input_names);
         if (!output.defuzzifier) throw Error(source, "", "cannot write output '" + output.name + "' as FCL: no defuzzifier");
         line(out, "METHOD : " + method(*output.defuzzifier, output.name, source) + ";");
         // Sugeno outputs have no fuzzy set to aggregate; fuzzylite writes no ACCU for them.
