@@ -110,7 +110,7 @@ const OctaveExample kOctave[] = {
     {"linear_tip_calculator", ".sum", 1e-12,
      "Sugeno, AggMethod='max': the toolkit max-merges equal rule outputs, MATLAB and we do not; matched with 'sum'"},
     {"mamdani_tip_calculator", "", 1e-9, "Mamdani centroid, 101 endpoints and trapz as evalfis; rounding of the sums"},
-    {"investment_portfolio", "", -1, "42:19: 'zmf' as ZShape: unknown term type 'ZShape'"},
+    {"investment_portfolio", "", -1, "63:1: Octave's hedge .30 (mu^(3)) has no equivalent here"},
     {"sugeno_tip_calculator", "", -1, "89:2: Octave's hedge .30 (mu^(3)) has no equivalent here"},
 };
 
@@ -257,8 +257,9 @@ TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[
             // Each refusal is one of the documented ones (docs/formats.md).
             const bool known = what.find("a fuzzylite extension) is not supported") != std::string::npos ||
                                what.find("is not supported yet") != std::string::npos ||
-                               what.find("unknown term type 'ZShape'") != std::string::npos ||
+
                                what.find("Octave's hedge .30") != std::string::npos ||
+                               what.find("'dsigmf' is max(0, min(1, s1 - s2))") != std::string::npos ||
                                what.find("a rule needs at least one nonzero antecedent index") != std::string::npos;
             CHECK(known);
         }
@@ -334,7 +335,8 @@ TEST_CASE("fis: malformed files name the line and column", "[fis][errors]") {
         {variant("Range=[0 1]", "Range=[0 1"), "t.fis:15:11: expected ']' to close the list of numbers"},
         {variant("'trimf',[0 0 1]", "'blobmf',[0 0 1]"), "t.fis:17:10: unknown MF type 'blobmf' (expected trimf"},
         {variant("'trimf',[0 0 1]", "'trimf',[0 1]"), "t.fis:17:18: 'trimf' expects 3 parameters [a b c], got 2"},
-        {variant("'trimf',[0 0 1]", "'spikemf',[0 1]"), "t.fis:17:10: MF type 'spikemf' (fuzzylite's Spike) is not supported yet"},
+        {variant("'trimf',[0 0 1]", "'function',[0 1]"), "t.fis:17:10: MF type 'function' (fuzzylite's Function) is not supported yet"},
+        {variant("'trimf',[0 0 1]", "'dsigmf',[1 0 2 1]"), "t.fis:17:19: 'dsigmf' is max(0, min(1, s1 - s2)) in MATLAB and Octave"},
         {variant("MF2='hi'", "MF3='hi'"), "t.fis:18:1: expected MF2, got MF3"},
         {variant("1, 1 (1) : 1", "3, 1 (1) : 1"), "t.fis:27:1: 'x' has 2 MFs, so index 3 refers to no MF"},
         {variant("1, 1 (1) : 1", "1, 2 (1) : 1"), "t.fis:27:4: 'y' has 1 MFs, so index 2 refers to no MF"},

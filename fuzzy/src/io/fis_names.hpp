@@ -41,10 +41,10 @@ inline constexpr std::array<FisMf, 23> kFisMfs = {{
     {"rampmf", "Ramp", 2, "start end", ""},
     {"rectmf", "Rectangle", 2, "start end", ""},
     {"discretemf", "Discrete", 0, "x1 y1 x2 y2 ...", ""},
-    {"spikemf", "", 2, "center width", "fuzzylite's Spike"},
-    {"cosinemf", "", 2, "center width", "fuzzylite's Cosine"},
-    {"concavemf", "", 2, "inflection end", "fuzzylite's Concave"},
-    {"binarymf", "", 2, "start direction", "fuzzylite's Binary"},
+    {"spikemf", "Spike", 2, "center width", ""},
+    {"cosinemf", "Cosine", 2, "center width", ""},
+    {"concavemf", "Concave", 2, "inflection end", ""},
+    {"binarymf", "Binary", 2, "start direction", ""},
     {"function", "", 0, "a formula", "fuzzylite's Function"},
 }};
 

@@ -540,8 +540,8 @@ private:
         std::string result;
         for (const char c : name) result += std::isalnum(static_cast<unsigned char>(c)) != 0 ? c : '_';
         if (result.empty() || std::isdigit(static_cast<unsigned char>(result.front())) != 0) result.insert(0, "_");
-        static constexpr std::array<std::string_view, 11> kReserved = {
-            "if", "then", "and", "or", "is", "with", "not", "very", "somewhat", "extremely", "seldom"};
+        static constexpr std::array<std::string_view, 12> kReserved = {
+            "if", "then", "and", "or", "is", "with", "not", "very", "somewhat", "extremely", "seldom", "any"};
         if (std::find(kReserved.begin(), kReserved.end(), result) != kReserved.end()) result += '_';
         return result;
     }
@@ -610,6 +610,17 @@ private:
         } else if (known->ours != "Discrete" && values.size() != known->parameters) {
             fail(mf.parameters_at, "'" + mf.type + "' expects " + std::to_string(known->parameters) + " parameters [" +
                                        std::string(known->meaning) + "], got " + std::to_string(values.size()));
+        }
+        if (mf.type == "dsigmf") {
+            // Octave clips s1 - s2 to [0, 1]; our SigmoidDifference is |s1 - s2| (fuzzylite's).
+            // They agree where s1 >= s2 everywhere: equal slopes with the rising one first.
+            const bool rising_first = values[0] == values[2] && ((values[0] > 0.0 && values[1] <= values[3]) ||
+                                                                 (values[0] < 0.0 && values[1] >= values[3]));
+            if (!rising_first) {
+                fail(mf.parameters_at, "'dsigmf' is max(0, min(1, s1 - s2)) in MATLAB and Octave, our SigmoidDifference "
+                                       "is |s1 - s2|: they agree only for equal slopes a1 = a2 with s1 >= s2 "
+                                       "(c1 <= c2 for a1 > 0), which these parameters are not");
+            }
         }
         values = detail::fis_to_ours(mf.type, values);
         try {
