@@ -93,11 +93,12 @@ TEST_CASE("Wrong types and unknown or missing keys", "[errors][schema]") {
 TEST_CASE("Unknown variable in a rule lists the known ones", "[errors][rules]") {
     const Failure f = load_failure(with_rules(R"(["if x is low then y is a", "if z is low then y is a"])"));
     CHECK(f.location == "/rule_blocks/0/rules/1");
-    CHECK_THAT(f.detail, Contains("in rule 'if z is low then y is a': column 4: expected an input variable (known inputs: x), found 'z'"));
+    CHECK_THAT(f.detail, Contains("in rule 'if z is low then y is a': column 4: expected an input or output variable (known inputs: x; outputs: y), found 'z'"));
     const Failure output = load_failure(with_rules(R"(["if x is low then x is low"])"));
     CHECK_THAT(output.detail, Contains("'x' is an input; consequents set outputs only"));
-    const Failure antecedent_output = load_failure(with_rules(R"(["if y is a then y is a"])"));
-    CHECK_THAT(antecedent_output.detail, Contains("'y' is an output; antecedents test inputs only"));
+    // An output in an antecedent chains the engine (docs/engine.md); a misspelt one is unknown.
+    const Failure antecedent_output = load_failure(with_rules(R"(["if y is b then y is a"])"));
+    CHECK_THAT(antecedent_output.detail, Contains("expected a term of output 'y'"));
 }
 
 TEST_CASE("Unknown term in a rule lists the known ones", "[errors][rules]") {

@@ -126,23 +126,25 @@ private:
             --depth_;
             return inner;
         }
-        const Token& name = next("an input variable or '('");
+        const Token& name = next("an input or output variable, or '('");
         if (++propositions_ > kMaxPropositions) {
             fail(name, "at most " + std::to_string(kMaxPropositions) + " propositions in an antecedent");
         }
-        const auto variable = find_variable(inputs_, name.text);
-        if (!variable) {
-            if (find_variable(outputs_, name.text)) {
-                fail(name, "an input variable ('" + name.text +
-                               "' is an output; antecedents test inputs only; inputs: " +
-                               known_names(inputs_) + ")");
-            }
-            fail(name, "an input variable (known inputs: " + known_names(inputs_) + ")");
-        }
         auto node = std::make_unique<Expression>();
-        node->proposition = parse_is_term(*variable, inputs_[*variable].terms, "input",
-                                          inputs_[*variable].name);
-        return node;
+        if (const auto variable = find_variable(inputs_, name.text)) {
+            node->proposition = parse_is_term(*variable, inputs_[*variable].terms, "input",
+                                              inputs_[*variable].name);
+            return node;
+        }
+        // An output in an antecedent chains the engine (fuzzylite's semantics, docs/engine.md).
+        if (const auto variable = find_variable(outputs_, name.text)) {
+            node->proposition = parse_is_term(*variable, outputs_[*variable].terms, "output",
+                                              outputs_[*variable].name);
+            node->proposition.output = true;
+            return node;
+        }
+        fail(name, "an input or output variable (known inputs: " + known_names(inputs_) +
+                       "; outputs: " + known_names(outputs_) + ")");
     }
 
     Proposition parse_consequent() {
@@ -269,12 +271,14 @@ Rule parse_rule(const std::string& text, const std::vector<InputVariable>& input
     return Parser(text, inputs, outputs).parse();
 }
 
-std::string to_string(const Expression& expression, const std::vector<InputVariable>& inputs) {
+std::string to_string(const Expression& expression, const std::vector<InputVariable>& inputs,
+                      const std::vector<OutputVariable>& outputs) {
     if (expression.kind == Expression::Kind::proposition) {
-        return proposition_text(expression.proposition, inputs);
+        return expression.proposition.output ? proposition_text(expression.proposition, outputs)
+                                             : proposition_text(expression.proposition, inputs);
     }
     const auto child = [&](const Expression& sub) {
-        const std::string text = to_string(sub, inputs);
+        const std::string text = to_string(sub, inputs, outputs);
         const bool mixed = sub.kind != Expression::Kind::proposition && sub.kind != expression.kind;
         return mixed ? "(" + text + ")" : text;
     };
@@ -282,9 +286,14 @@ std::string to_string(const Expression& expression, const std::vector<InputVaria
     return child(*expression.left) + op + child(*expression.right);
 }
 
+std::string to_string(const Expression& expression, const std::vector<InputVariable>& inputs) {
+    static const std::vector<OutputVariable> no_outputs;
+    return to_string(expression, inputs, no_outputs);
+}
+
 std::string to_string(const Rule& rule, const std::vector<InputVariable>& inputs,
                       const std::vector<OutputVariable>& outputs) {
-    std::string text = "if " + to_string(*rule.antecedent, inputs) + " then ";
+    std::string text = "if " + to_string(*rule.antecedent, inputs, outputs) + " then ";
     for (std::size_t i = 0; i < rule.consequents.size(); ++i) {
         if (i > 0) text += " and ";
         text += proposition_text(rule.consequents[i], outputs);

@@ -81,8 +81,12 @@ struct Replay {
 /// Evaluates `engine` on every row of `table` and compares each output with its column.
 Replay replay(const fuzzy::Engine& engine, const Table& table) {
     Replay result;
+    // One workspace for the whole table, in row order: fuzzylite wrote the .fld with one
+    // engine, so lock-previous outputs carry their value from row to row.
+    fuzzy::Workspace workspace = engine.make_workspace();
+    std::vector<double> outputs(engine.outputs().size());
     for (const std::vector<double>& row : table.rows) {
-        const std::vector<double> outputs = engine.evaluate(inputs_of(engine, table, row));
+        engine.evaluate(inputs_of(engine, table, row), outputs, workspace);
         for (std::size_t o = 0; o < engine.outputs().size(); ++o) {
             const auto it = std::find(table.names.begin(), table.names.end(), engine.outputs()[o].name);
             REQUIRE(it != table.names.end());
@@ -120,6 +124,7 @@ const Example kExamples[] = {
     {"hybrid/ObstacleAvoidance", 2e-9, "9-decimal .fld; Ramp slopes 1, Centroid 100", nullptr},
     {"hybrid/tipper", 1e-8, "9-decimal .fld; tip slope up to ~6 per input, 2 inputs", nullptr},
     {"mamdani/ObstacleAvoidance", 2e-9, "9-decimal .fld; Ramp slopes 1, Centroid 100", nullptr},
+    {"mamdani/Laundry", 1e-9, "9-decimal .fld; chained (Cycle tests Detergent), MeanOfMaximum 500", nullptr},
     {"mamdani/SimpleDimmer", 5e-9, "9-decimal .fld; triangles of slope 4, Centroid 200", nullptr},
     {"mamdani/octave/mamdani_tip_calculator", 1e-8, "9-decimal .fld; tip slope up to ~5 per input", nullptr},
     {"takagi-sugeno/ObstacleAvoidance", 2e-9, "9-decimal .fld; weighted average, slope < 1", nullptr},
@@ -130,12 +135,11 @@ const Example kExamples[] = {
     // Unsupported: features the library does not have yet. The table stays honest by
     // asserting the exact error our reader gives.
     {"mamdani/AllTerms", -1, "7:11", "term type 'ZShape' is not supported yet"},
-    {"mamdani/Laundry", -1, "45:12",
-     "'Detergent' is an output variable: chained outputs used as inputs are not supported yet"},
     {"mamdani/SimpleDimmerChained", -1, "28:13", "term type 'Cosine' is not supported yet"},
     {"mamdani/SimpleDimmerInverse", -1, "28:13", "term type 'Cosine' is not supported yet"},
     {"mamdani/octave/investment_portfolio", -1, "6:15", "term type 'ZShape' is not supported yet"},
-    {"takagi-sugeno/approximation", -1, "22:18", "lock-previous: true (keep the previous output"},
+    // lock-previous (line 22) loads; the Function terms do not yet.
+    {"takagi-sugeno/approximation", -1, "40:12", "term type 'Function' is not supported yet"},
     {"takagi-sugeno/octave/sugeno_tip_calculator", -1, "53:101",
      "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on"},
     // Also needs Tsukamoto inference (WeightedAverage Automatic on monotonic terms, line 14);
@@ -434,13 +438,10 @@ TEST_CASE("fll: malformed files give errors naming the line", "[fll][errors]") {
         {13, "  defuzzifier: none", "line 13", "output 'y' needs a defuzzifier (e.g. 'defuzzifier: Centroid 100' or 'defuzzifier: WeightedAverage TakagiSugeno')"},
         {13, "  defuzzifier: WeightedAverage Tsukamoto", "13:32", "Tsukamoto inference is not supported yet (supported: TakagiSugeno)"},
         {14, "  default: none", "14:12", "expected a number for 'default' (a number or nan), got 'none'"},
-        {15, "  lock-previous: true", "15:18", "lock-previous: true (keep the previous output when no rule fires) is not supported yet; use false, or set 'default'"},
         {19, "  enabled: false", "19:12", "disabled rule blocks (enabled: false) are not supported yet; remove the block or enable it"},
         {20, "  conjunction: HamacherProd", "20:16", "unknown t-norm 'HamacherProd' for 'conjunction' (fuzzylite's t-norms: Minimum, AlgebraicProduct, BoundedDifference, DrasticProduct, EinsteinProduct, HamacherProduct, NilpotentMinimum, or none)"},
         {22, "  implication: none", "24:26", "output 'y' is Mamdani (Centroid) but the rule block has no implication (implication: none)"},
-        {23, "  activation: Highest 2", "23:15", "activation 'Highest' is not supported yet (supported: General, or none)"},
         {24, "  rule: if x is any then y is high", "24:17", "the hedge 'any' is not supported yet"},
-        {24, "  rule: if y is low then y is high", "24:12", "'y' is an output variable: chained outputs used as inputs are not supported yet (antecedents may test input variables only)"},
         {24, "  rule: if x is lo then y is high", "line 24", "in rule 'if x is lo then y is high': column 9: expected a term of input 'x' (known: low, high), found 'lo'"},
         {2, "InputVariable: x extra", "2:18", "expected one variable name after 'InputVariable:', got 'x extra'"},
         {2, "InputVariable: 2x", "2:16", "expected a variable name made of letters, digits and '_' (not starting with a digit), got '2x'"},

@@ -16,9 +16,10 @@
 
 namespace fuzzy {
 
-/// How the consequents are combined: fuzzy sets (Mamdani), crisp values (Takagi-Sugeno), or
-/// both in one engine (hybrid: some outputs of each kind).
-enum class EngineType { mamdani, takagi_sugeno, hybrid };
+/// How the consequents are combined, named as fuzzylite's Engine::type() names it: fuzzy sets
+/// (Mamdani; Larsen when every rule block implies by AlgebraicProduct), crisp values
+/// (Takagi-Sugeno), or both in one engine (hybrid: some outputs of each kind).
+enum class EngineType { mamdani, larsen, takagi_sugeno, hybrid };
 
 [[nodiscard]] std::string_view to_string(EngineType type) noexcept;
 

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "fuzzy/activation.hpp"
 #include "fuzzy/norm.hpp"
 #include "fuzzy/variable.hpp"
 
@@ -15,6 +16,8 @@ struct RuleBlockDefinition {
     TNorm conjunction = TNorm::minimum();
     SNorm disjunction = SNorm::maximum();
     TNorm implication = TNorm::minimum();
+    /// Which rules fire (fuzzylite's activation method); General fires every rule.
+    Activation activation;
     std::vector<std::string> rules;
     /// Optional, parallel to `rules`: where each rule came from (a JSON pointer), used in error
     /// messages. When empty, errors point at "/rule_blocks/<b>/rules/<r>".

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "fuzzy/activation.hpp"
 #include "fuzzy/hedge.hpp"
 #include "fuzzy/norm.hpp"
 
@@ -19,6 +20,10 @@ struct Proposition {
     std::size_t variable = 0;
     std::size_t term = 0;
     std::vector<Hedge> hedges;
+    /// In an antecedent, whether `variable` indexes the outputs (a chained engine: the degree
+    /// is that of the term in the output's fuzzy set so far, see docs/engine.md). Consequents
+    /// always index the outputs and leave this false.
+    bool output = false;
 };
 
 /// A node of a rule's antecedent: a proposition, or "and"/"or" of two sub-expressions.
@@ -44,6 +49,7 @@ struct RuleBlock {
     TNorm conjunction = TNorm::minimum();
     SNorm disjunction = SNorm::maximum();
     TNorm implication = TNorm::minimum();
+    Activation activation;
     std::vector<Rule> rules;
 };
 
@@ -53,7 +59,7 @@ struct RuleBlock {
 ///   rule        := "if" antecedent "then" consequent ("and" consequent)* ["with" number]
 ///   antecedent  := conjunction ("or" conjunction)*
 ///   conjunction := primary ("and" primary)*
-///   primary     := "(" antecedent ")" | variable "is" hedge* term
+///   primary     := "(" antecedent ")" | variable "is" hedge* term   (an input or an output)
 ///   consequent  := variable "is" hedge* term
 /// Limits, so that no rule can exhaust the stack: at most 64 nested parentheses and at most
 /// 1024 propositions in an antecedent.
@@ -64,6 +70,10 @@ struct RuleBlock {
 /// reader (fuzzylite included) gives it the same meaning.
 [[nodiscard]] std::string to_string(const Expression& expression,
                                     const std::vector<InputVariable>& inputs);
+/// The same, for antecedents that may test output variables (chained engines).
+[[nodiscard]] std::string to_string(const Expression& expression,
+                                    const std::vector<InputVariable>& inputs,
+                                    const std::vector<OutputVariable>& outputs);
 /// The whole rule written back in canonical form.
 [[nodiscard]] std::string to_string(const Rule& rule, const std::vector<InputVariable>& inputs,
                                     const std::vector<OutputVariable>& outputs);

@@ -42,6 +42,10 @@ struct OutputVariable {
     Range range;
     /// Clamp the crisp output into `range` (fuzzylite's lock-range).
     bool lock_range = false;
+    /// Keep the previous crisp value when no rule fires (fuzzylite's lock-previous). This makes
+    /// evaluation stateful: the previous value lives in the caller's `Workspace`, never in
+    /// the engine. Before any finite value, `default_value` is used.
+    bool lock_previous = false;
     /// The value given when no rule fires (or any input is NaN). NaN by default, as fuzzylite.
     double default_value = std::numeric_limits<double>::quiet_NaN();
     /// How implied consequent sets of several rules combine (Mamdani); unused by Sugeno.

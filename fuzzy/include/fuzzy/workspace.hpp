@@ -14,6 +14,10 @@ class Workspace {
 public:
     Workspace() = default;
 
+    /// Forgets the previous outputs kept for lock-previous outputs, as if no evaluation had
+    /// run with this workspace yet (start of a new, independent sequence).
+    void reset_state() noexcept;
+
 private:
     friend class Engine;
     friend struct Evaluation;
@@ -29,6 +33,13 @@ private:
     // Grid path, per grid variable: the nonzero terms' cell offsets and degrees.
     std::vector<std::size_t> active_offsets_;
     std::vector<double> active_degrees_;
+    // General path: each rule's activation degree and a selection order (block-sized).
+    std::vector<double> rule_degrees_;
+    std::vector<std::size_t> rule_order_;
+    // Chained engines: per output term, the degree implied so far in this evaluation.
+    std::vector<double> term_activation_;
+    // State, not scratch: the last finite value of each output (lock-previous), NaN before.
+    std::vector<double> previous_;
 };
 
 }  // namespace fuzzy

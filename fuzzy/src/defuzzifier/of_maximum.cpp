@@ -22,15 +22,26 @@ double OfMaximum::defuzzify(const FuzzyOutput& output, double minimum, double ma
     double highest = 0.0;
     double smallest = std::numeric_limits<double>::quiet_NaN();
     double largest = smallest;
+    // fuzzylite 6's MeanOfMaximum takes the middle of the first plateau at the maximum only
+    // (two separate peaks of equal height give the first one's middle, not a point between).
+    double plateau_end = smallest;
+    bool on_plateau = false;
     for (int i = 0; i < n; ++i) {
         const double x = minimum + (i + 0.5) * dx;
         const double y = output.membership(x);
-        if (!(y > 0.0)) continue;
+        if (!(y > 0.0)) {
+            on_plateau = false;
+            continue;
+        }
         if (y > highest * (1.0 + kRelativeTolerance)) {
             highest = y;
-            smallest = largest = x;
+            smallest = largest = plateau_end = x;
+            on_plateau = true;
         } else if (y >= highest * (1.0 - kRelativeTolerance)) {
             largest = x;
+            if (on_plateau) plateau_end = x;
+        } else {
+            on_plateau = false;
         }
     }
     switch (point_) {
@@ -38,7 +49,7 @@ double OfMaximum::defuzzify(const FuzzyOutput& output, double minimum, double ma
         case MaximumPoint::largest: return largest;
         case MaximumPoint::mean: break;
     }
-    return 0.5 * (smallest + largest);
+    return 0.5 * (smallest + plateau_end);
 }
 
 }  // namespace fuzzy

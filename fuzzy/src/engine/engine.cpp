@@ -1,7 +1,9 @@
 #include "fuzzy/engine.hpp"
 
 #include <cctype>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "engine/plan.hpp"
@@ -138,6 +140,14 @@ public:
             if (!block.rule_locations.empty() && block.rule_locations.size() != block.rules.size()) {
                 fail("/rule_blocks/" + std::to_string(b), "rule_locations must parallel rules");
             }
+            const Activation& activation = block.activation;
+            const std::string pointer = "/rule_blocks/" + std::to_string(b) + "/activation";
+            if (activation.rules < 0) {
+                fail(pointer, "the number of rules to activate must be >= 0, got " + std::to_string(activation.rules));
+            }
+            if (!std::isfinite(activation.threshold)) {
+                fail(pointer, "the activation threshold must be a finite number");
+            }
             rules += block.rules.size();
         }
         if (rules == 0) fail("/rule_blocks", "an engine needs at least one rule");
@@ -157,6 +167,7 @@ std::vector<RuleBlock> parse_blocks(const EngineDefinition& definition) {
         block.conjunction = source.conjunction;
         block.disjunction = source.disjunction;
         block.implication = source.implication;
+        block.activation = source.activation;
         for (std::size_t r = 0; r < source.rules.size(); ++r) {
             try {
                 block.rules.push_back(parse_rule(source.rules[r], definition.inputs, definition.outputs));
@@ -176,7 +187,14 @@ std::vector<RuleBlock> parse_blocks(const EngineDefinition& definition) {
 EngineType infer_type(const EngineDefinition& definition) {
     std::size_t weighted = 0;
     for (const OutputVariable& output : definition.outputs) weighted += output.defuzzifier->is_weighted();
-    if (weighted == 0) return EngineType::mamdani;
+    if (weighted == 0) {
+        // fuzzylite's Larsen: Mamdani whose every rule block implies by AlgebraicProduct.
+        bool larsen = !definition.rule_blocks.empty();
+        for (const RuleBlockDefinition& block : definition.rule_blocks) {
+            larsen = larsen && block.implication == TNorm::algebraic_product();
+        }
+        return larsen ? EngineType::larsen : EngineType::mamdani;
+    }
     if (weighted == definition.outputs.size()) return EngineType::takagi_sugeno;
     return EngineType::hybrid;
 }
@@ -192,6 +210,7 @@ std::string list_names(const Variables& variables) {
 
 std::string_view to_string(EngineType type) noexcept {
     switch (type) {
+        case EngineType::larsen: return "Larsen";
         case EngineType::takagi_sugeno: return "Takagi-Sugeno";
         case EngineType::hybrid: return "Hybrid";
         case EngineType::mamdani: break;
@@ -258,7 +277,15 @@ Workspace Engine::make_workspace() const {
     workspace.activated_counts_.assign(plan.outputs.size(), 0);
     workspace.active_offsets_.assign(plan.inputs.size() * plan.max_terms_per_input, 0);
     workspace.active_degrees_.assign(plan.inputs.size() * plan.max_terms_per_input, 0.0);
+    workspace.rule_degrees_.assign(plan.max_block_rules, 0.0);
+    workspace.rule_order_.assign(plan.max_block_rules, 0);
+    if (plan.chained) workspace.term_activation_.assign(plan.output_terms.size(), 0.0);
+    workspace.previous_.assign(plan.outputs.size(), std::numeric_limits<double>::quiet_NaN());
     return workspace;
+}
+
+void Workspace::reset_state() noexcept {
+    std::fill(previous_.begin(), previous_.end(), std::numeric_limits<double>::quiet_NaN());
 }
 
 std::vector<double> Engine::evaluate(std::span<const double> inputs) const {

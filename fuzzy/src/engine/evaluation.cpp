@@ -32,6 +32,7 @@ void Evaluation::reset() const noexcept {
     std::fill(workspace.weighted_sums_.begin(), workspace.weighted_sums_.end(), 0.0);
     std::fill(workspace.weight_sums_.begin(), workspace.weight_sums_.end(), 0.0);
     std::fill(workspace.activated_counts_.begin(), workspace.activated_counts_.end(), 0);
+    std::fill(workspace.term_activation_.begin(), workspace.term_activation_.end(), 0.0);
 }
 
 double Evaluation::antecedent(const Plan::Block& block, const Plan::CompiledRule& rule) const noexcept {
@@ -42,6 +43,14 @@ double Evaluation::antecedent(const Plan::Block& block, const Plan::CompiledRule
         switch (instruction.op) {
             case Plan::Op::load: {
                 double degree = workspace.memberships_[instruction.slot];
+                for (std::uint32_t h = instruction.hedge_begin; h < instruction.hedge_end; ++h) {
+                    degree = plan.hedges[h](degree);
+                }
+                stack[top++] = degree;
+                break;
+            }
+            case Plan::Op::load_output: {
+                double degree = workspace.term_activation_[instruction.slot];
                 for (std::uint32_t h = instruction.hedge_begin; h < instruction.hedge_end; ++h) {
                     degree = plan.hedges[h](degree);
                 }
@@ -229,6 +238,10 @@ void Evaluation::run_grid(const Plan::Block& block, Conjunction conjunction) con
 }
 
 void Evaluation::run_block(const Plan::Block& block) const noexcept {
+    if (block.general) {
+        run_general(block);
+        return;
+    }
     if (!block.grid) {
         for (std::uint32_t r = block.rule_begin; r < block.rule_end; ++r) {
             const Plan::CompiledRule& rule = plan.rules[r];
@@ -273,13 +286,24 @@ double Evaluation::defuzzify(std::size_t o) const noexcept {
                                                   output.range.min, output.range.max);
         }
     }
-    if (std::isnan(value)) return output.default_value;
+    if (std::isnan(value)) return fallback(o);
     if (output.lock_range) value = std::clamp(value, output.range.min, output.range.max);
+    if (output.lock_previous && std::isfinite(value)) workspace.previous_[o] = value;
+    return value;
+}
+
+double Evaluation::fallback(std::size_t o) const noexcept {
+    const Plan::Output& output = plan.outputs[o];
+    double value = output.default_value;
+    if (output.lock_previous && !std::isnan(workspace.previous_[o])) value = workspace.previous_[o];
+    // As fuzzylite, lock-range bounds whatever value the output takes, the default included.
+    if (output.lock_range) value = std::clamp(value, output.range.min, output.range.max);
+    if (output.lock_previous && std::isfinite(value)) workspace.previous_[o] = value;
     return value;
 }
 
 void Evaluation::write_defaults(std::span<double> outputs) const noexcept {
-    for (std::size_t o = 0; o < plan.outputs.size(); ++o) outputs[o] = plan.outputs[o].default_value;
+    for (std::size_t o = 0; o < plan.outputs.size(); ++o) outputs[o] = fallback(o);
 }
 
 void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <span>
 
 #include "engine/plan.hpp"
@@ -31,6 +32,19 @@ struct Evaluation {
     void run_grid(const Engine::Plan::Block& block, Conjunction conjunction) const noexcept;
     /// Runs every rule of a block (through the grid when the block has one).
     void run_block(const Engine::Plan::Block& block) const noexcept;
+    /// Called for each rule the general path fires, with its index in the plan and the
+    /// degree it fired with (after the activation method).
+    using FiredCallback = void (*)(void* context, std::uint32_t rule, double activation);
+    /// The general path (general_path.cpp): the block's activation method picks the rules
+    /// that fire, and chained engines record each implied term's degree.
+    void run_general(const Engine::Plan::Block& block, FiredCallback on_fired = nullptr,
+                     void* context = nullptr) const noexcept;
+    /// fire(), also recording the implied terms' degrees when the engine is chained.
+    void fire_general(const Engine::Plan::Block& block, const Engine::Plan::CompiledRule& rule,
+                      double activation) const noexcept;
+    /// The value of output `o` when no rule fired: the previous value (lock-previous) or the
+    /// default, bounded by lock-range.
+    [[nodiscard]] double fallback(std::size_t o) const noexcept;
     /// The crisp value of output `o` after all blocks ran.
     [[nodiscard]] double defuzzify(std::size_t o) const noexcept;
     /// The activated terms of a Mamdani output (valid until the next reset).

@@ -45,15 +45,35 @@ Explanation Engine::explain(std::span<const double> inputs) const {
     }
     explanation.inputs = workspace.inputs_;
     evaluation.reset();
-    // The flat loop, rule by rule, visits the same fired rules as the grid path.
     std::vector<double> total_area(plan.outputs.size(), 0.0);
+    // Each block through the general path (the same rules fire as on the grid), collecting
+    // the fired rules; their contributions are described afterwards.
+    struct Fired {
+        std::size_t block;
+        std::uint32_t rule;
+        double activation;
+    };
+    std::vector<Fired> fired_rules;
+    struct Context {
+        std::vector<Fired>* fired;
+        std::size_t block;
+    };
     for (std::size_t b = 0; b < plan.blocks.size(); ++b) {
+        Context context{&fired_rules, b};
+        evaluation.run_general(
+            plan.blocks[b],
+            [](void* raw, std::uint32_t rule, double activation) {
+                auto* c = static_cast<Context*>(raw);
+                c->fired->push_back({c->block, rule, activation});
+            },
+            &context);
+    }
+    for (const Fired& entry : fired_rules) {
+        const std::size_t b = entry.block;
         const Plan::Block& block = plan.blocks[b];
-        for (std::uint32_t r = block.rule_begin; r < block.rule_end; ++r) {
-            const Plan::CompiledRule& rule = plan.rules[r];
-            const double activation = rule.weight * evaluation.antecedent(block, rule);
-            if (!(activation > 0.0)) continue;
-            evaluation.fire(block, rule, activation);
+        const std::uint32_t r = entry.rule;
+        const Plan::CompiledRule& rule = plan.rules[r];
+        const double activation = entry.activation;
             FiredRule fired;
             fired.block = b;
             fired.rule = r - block.rule_begin;
@@ -78,7 +98,6 @@ Explanation Engine::explain(std::span<const double> inputs) const {
                 fired.contributions.push_back(std::move(contribution));
             }
             explanation.fired.push_back(std::move(fired));
-        }
     }
     for (FiredRule& fired : explanation.fired) {
         for (FiredRule::Contribution& contribution : fired.contributions) {

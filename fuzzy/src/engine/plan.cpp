@@ -26,8 +26,9 @@ std::size_t emit(Plan& plan, const Expression& expression) {
     if (expression.kind == Expression::Kind::proposition) {
         const Proposition& p = expression.proposition;
         Plan::Instruction instruction;
-        instruction.op = Plan::Op::load;
-        instruction.slot = to_u32(plan.inputs[p.variable].term_begin + p.term);
+        instruction.op = p.output ? Plan::Op::load_output : Plan::Op::load;
+        instruction.slot = p.output ? to_u32(plan.outputs[p.variable].term_begin + p.term)
+                                    : to_u32(plan.inputs[p.variable].term_begin + p.term);
         std::tie(instruction.hedge_begin, instruction.hedge_end) = append_hedges(plan, p.hedges);
         plan.code.push_back(instruction);
         return 1;
@@ -44,7 +45,7 @@ std::size_t emit(Plan& plan, const Expression& expression) {
 // Collects the propositions of a pure conjunction without hedges; false if it is not one.
 bool plain_conjunction(const Expression& expression, std::vector<const Proposition*>& out) {
     if (expression.kind == Expression::Kind::proposition) {
-        if (!expression.proposition.hedges.empty()) return false;
+        if (!expression.proposition.hedges.empty() || expression.proposition.output) return false;
         out.push_back(&expression.proposition);
         return true;
     }
@@ -135,6 +136,8 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         Plan::Output output;
         output.range = variable.range;
         output.lock_range = variable.lock_range;
+        output.lock_previous = variable.lock_previous;
+        plan.lock_previous = plan.lock_previous || variable.lock_previous;
         output.default_value = variable.default_value;
         output.aggregation = variable.aggregation;
         output.defuzzifier = variable.defuzzifier.get();
@@ -154,6 +157,8 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         compiled.disjunction = block.disjunction.function();
         compiled.implication = block.implication.function();
         compiled.rule_begin = to_u32(plan.rules.size());
+        compiled.activation = block.activation;
+        plan.max_block_rules = std::max(plan.max_block_rules, block.rules.size());
         for (const Rule& rule : block.rules) {
             Plan::CompiledRule compiled_rule;
             compiled_rule.weight = rule.weight;
@@ -194,6 +199,15 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         compiled.rule_end = to_u32(plan.rules.size());
         compiled.grid = try_grid(plan, block, compiled.rule_begin);
         plan.blocks.push_back(std::move(compiled));
+    }
+    // Eligibility of the fast paths: the grid visits cells in its own order and the inline
+    // Sugeno sums record no term degrees, so neither serves activation methods or chaining.
+    for (const Plan::Instruction& instruction : plan.code) {
+        plan.chained = plan.chained || instruction.op == Plan::Op::load_output;
+    }
+    for (Plan::Block& compiled : plan.blocks) {
+        compiled.general = plan.chained || compiled.activation.method != Activation::Method::general;
+        if (compiled.general) compiled.grid.reset();
     }
     for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
         Plan::Output& output = plan.outputs[o];

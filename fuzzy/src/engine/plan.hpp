@@ -20,6 +20,7 @@ struct Engine::Plan {
     struct Output {
         Range range;
         bool lock_range = false;
+        bool lock_previous = false;
         double default_value = 0.0;
         SNorm aggregation = SNorm::maximum();
         const Defuzzifier* defuzzifier = nullptr;
@@ -31,10 +32,11 @@ struct Engine::Plan {
         Norm::Function implication = nullptr;  // when merge_by_max
         std::size_t activated_begin = 0;       // segment of Workspace::activated_
     };
-    enum class Op : std::uint8_t { load, conjunction, disjunction };
+    // load_output reads the degree of an output term implied so far (chained engines).
+    enum class Op : std::uint8_t { load, load_output, conjunction, disjunction };
     struct Instruction {
         Op op = Op::load;
-        std::uint32_t slot = 0;  // membership slot, for load
+        std::uint32_t slot = 0;  // membership slot (load) or output term slot (load_output)
         std::uint32_t hedge_begin = 0, hedge_end = 0;
     };
     struct Consequent {
@@ -76,6 +78,10 @@ struct Engine::Plan {
         Norm::Function implication = nullptr;
         std::uint32_t rule_begin = 0, rule_end = 0;
         std::optional<Grid> grid;
+        Activation activation;
+        // The general path (Evaluation::run_general): any activation method but General, or
+        // a chained engine. The grid and the inline Sugeno sums are only valid otherwise.
+        bool general = false;
     };
 
     std::vector<Input> inputs;
@@ -90,6 +96,10 @@ struct Engine::Plan {
     std::size_t max_stack = 1;
     std::size_t activated_capacity = 0;
     std::size_t max_terms_per_input = 1;
+    std::size_t max_block_rules = 0;
+    // Some antecedent tests an output: every fired consequent records its term's degree.
+    bool chained = false;
+    bool lock_previous = false;  // some output keeps its previous value
 };
 
 /// Grids have at most this many variables (their odometer state lives on the stack); blocks

@@ -145,6 +145,7 @@ struct RawVariable {
     std::size_t defuzzifier_line = 0;
     double default_value = std::numeric_limits<double>::quiet_NaN();
     std::size_t default_line = 0;
+    bool lock_previous = false;
     std::vector<RawTerm> terms;
     std::map<std::string, std::size_t, std::less<>> keys;  ///< key -> line, to refuse repeats
 };
@@ -162,6 +163,7 @@ struct RawBlock {
     std::optional<TNorm> conjunction;
     std::optional<SNorm> disjunction;
     std::optional<TNorm> implication;
+    Activation activation;
     std::vector<RawRule> rules;
     std::map<std::string, std::size_t, std::less<>> keys;
 };
@@ -444,11 +446,7 @@ private:
             variable.default_value = number(entry.line, single(entry), "'default' (a number or nan)");
             variable.default_line = entry.line;
         } else if (variable.output && key == "lock-previous") {
-            if (boolean(entry)) {
-                fail(entry.line, entry.value_column,
-                     "lock-previous: true (keep the previous output when no rule fires) is not "
-                     "supported yet; use false, or set 'default'");
-            }
+            variable.lock_previous = boolean(entry);
         } else if (variable.output) {
             unknown_key(entry, "in OutputVariable '" + variable.name.text + "'",
                         "description, enabled, range, lock-range, aggregation, defuzzifier, "
@@ -457,6 +455,67 @@ private:
             unknown_key(entry, "in InputVariable '" + variable.name.text + "'",
                         "description, enabled, range, lock-range, term");
         }
+    }
+
+    // fuzzylite 6's activation methods and their parameters, as its configure() reads them:
+    // First/Last "[rules [threshold]]", Highest/Lowest "[rules]", Threshold
+    // "[comparison [threshold]]"; missing parameters keep fuzzylite's defaults.
+    Activation activation(const Entry& entry, const std::vector<Token>& tokens) const {
+        const Token& name = tokens[0];
+        Activation result;
+        if (name.text == "none") {  // fuzzylite activates every rule (General) when none is given
+            if (tokens.size() > 1) fail(entry.line, tokens[1].column, "expected nothing after 'none'");
+            return result;
+        }
+        const auto method = find_activation_method(name.text);
+        if (!method) {
+            fail(entry.line, name.column,
+                 "unknown activation '" + name.text + "' (fuzzylite's: General, " +
+                     join(kFuzzyliteActivations) + ", or none)");
+        }
+        result.method = *method;
+        std::size_t allowed = 0;
+        switch (*method) {
+            case Activation::Method::first:
+            case Activation::Method::last: allowed = 2; break;
+            case Activation::Method::highest:
+            case Activation::Method::lowest: allowed = 1; break;
+            case Activation::Method::threshold: allowed = 2; break;
+            case Activation::Method::general:
+            case Activation::Method::proportional: allowed = 0; break;
+        }
+        if (tokens.size() > allowed + 1) {
+            fail(entry.line, tokens[allowed + 1].column,
+                 allowed == 0 ? "expected nothing after '" + name.text + "'"
+                              : "too many parameters for activation '" + name.text + "'");
+        }
+        const auto count = [&](const Token& token) {
+            const double value = number(entry.line, token, "the number of rules to activate");
+            if (!(value >= 0) || value != std::floor(value) || value > 1e9) {
+                fail(entry.line, token.column, "expected a whole number of rules >= 0, got '" + token.text + "'");
+            }
+            return static_cast<int>(value);
+        };
+        const auto threshold = [&](const Token& token) {
+            const double value = number(entry.line, token, "the activation threshold");
+            if (!std::isfinite(value)) fail(entry.line, token.column, "expected a finite activation threshold");
+            return value;
+        };
+        if (*method == Activation::Method::threshold) {
+            if (tokens.size() > 1) {
+                const auto comparison = find_comparison(tokens[1].text);
+                if (!comparison) {
+                    fail(entry.line, tokens[1].column,
+                         "expected a comparison (<, <=, ==, !=, >=, >), got '" + tokens[1].text + "'");
+                }
+                result.comparison = *comparison;
+            }
+            if (tokens.size() > 2) result.threshold = threshold(tokens[2]);
+            return result;
+        }
+        if (tokens.size() > 1) result.rules = count(tokens[1]);
+        if (tokens.size() > 2) result.threshold = threshold(tokens[2]);
+        return result;
     }
 
     void block_entry(RawBlock& block, const Entry& entry) {
@@ -475,19 +534,7 @@ private:
         } else if (key == "activation") {
             const std::vector<Token> tokens = split(entry.value, entry.value_column);
             if (tokens.empty()) fail(entry.line, entry.value_column, "expected an activation method or none");
-            const Token& method = tokens[0];
-            // fuzzylite activates every rule (General) when none is given.
-            if ((method.text == "General" || method.text == "none") && tokens.size() == 1) return;
-            if (method.text == "General" || method.text == "none") {
-                fail(entry.line, tokens[1].column, "expected nothing after '" + method.text + "'");
-            }
-            if (contains(kFuzzyliteActivations, method.text)) {
-                fail(entry.line, method.column,
-                     "activation '" + method.text + "' is not supported yet (supported: General, or none)");
-            }
-            fail(entry.line, method.column,
-                 "unknown activation '" + method.text + "' (fuzzylite's: General, " +
-                     join(kFuzzyliteActivations) + ", or none)");
+            block.activation = activation(entry, tokens);
         } else if (key == "rule") {
             if (entry.value.empty()) fail(entry.line, entry.value_column, "expected a rule after 'rule:'");
             block.rules.push_back({entry.line, entry.value_column, entry.value});
@@ -692,6 +739,7 @@ private:
             output.range = *variable.range;
             output.lock_range = variable.lock_range;
             output.default_value = variable.default_value;
+            output.lock_previous = variable.lock_previous;
             if (variable.default_line != 0) locations_.emplace_back(pointer + "/default", at(variable.default_line, 1));
             locations_.emplace_back(pointer + "/defuzzifier",
                                     at(variable.defuzzifier_line != 0 ? variable.defuzzifier_line : variable.line, 1));
@@ -719,6 +767,7 @@ private:
             if (raw.conjunction) block.conjunction = *raw.conjunction;
             if (raw.disjunction) block.disjunction = *raw.disjunction;
             if (raw.implication) block.implication = *raw.implication;
+            block.activation = raw.activation;
             for (const RawRule& rule : raw.rules) {
                 check_rule(raw, rule, by_name);
                 block.rules.push_back(rule.text);
@@ -777,11 +826,6 @@ private:
                 const auto it = variables.find(word.text);
                 if (it == variables.end()) continue;  // the rule parser names the problem
                 const RawVariable& variable = *it->second;
-                if (!consequent && variable.output) {
-                    fail(rule.line, word.column,
-                         "'" + word.text + "' is an output variable: chained outputs used as inputs "
-                         "are not supported yet (antecedents may test input variables only)");
-                }
                 if (consequent && variable.output && !block.implication && variable.defuzzifier &&
                     contains(kIntegralDefuzzifiers, variable.defuzzifier->type.text)) {
                     fail(rule.line, word.column,

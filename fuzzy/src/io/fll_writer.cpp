@@ -234,7 +234,7 @@ std::string to_fll(const Engine& engine) {
         property(out, "defuzzifier",
                  output.defuzzifier ? defuzzifier_line(*output.defuzzifier, source) : "none");
         property(out, "default", format_number(output.default_value));
-        property(out, "lock-previous", "false");
+        property(out, "lock-previous", output.lock_previous ? "true" : "false");
         write_terms(out, output.terms, source);
     }
 
@@ -255,7 +255,7 @@ std::string to_fll(const Engine& engine) {
                  only_sugeno_consequents(block, outputs)
                      ? std::string("none")
                      : fuzzylite_name(block.implication.name(), kTNorms, "implication", source));
-        property(out, "activation", "General");
+        property(out, "activation", to_fll(block.activation));
         for (const Rule& rule : block.rules) property(out, "rule", to_string(rule, inputs, outputs));
     }
     return out;

@@ -88,13 +88,14 @@ InputVariable read_input(const JsonNode& node, std::size_t input_count) {
 }
 
 OutputVariable read_output(const JsonNode& node, std::size_t input_count) {
-    node.expect_object({"name", "unit", "range", "lock_range", "default", "aggregation", "defuzzifier", "terms"});
+    node.expect_object({"name", "unit", "range", "lock_range", "lock_previous", "default", "aggregation", "defuzzifier", "terms"});
     OutputVariable output;
     output.name = node.at("name").as_string();
     output.unit = node.string_or("unit", "");
     output.description = node.string_or("description", "");
     output.range = read_range(node.at("range"));
     output.lock_range = node.bool_or("lock_range", false);
+    output.lock_previous = node.bool_or("lock_previous", false);
     if (node.has("default") && !node.at("default").value().is_null()) {
         output.default_value = node.at("default").as_number();
     }
@@ -263,6 +264,49 @@ void read_table(const JsonNode& node, EngineDefinition& definition, RuleBlockDef
     }
 }
 
+// "activation": "Proportional", or {"type": "First", "rules": 2, "threshold": 0.5}, or
+// {"type": "Threshold", "comparison": ">=", "threshold": 0.3}; omitted fields take
+// fuzzylite's defaults (1 rule, threshold 0, comparison >=).
+Activation read_activation(const JsonNode& node) {
+    const bool object = node.value().is_object();
+    const JsonNode type = object ? node.at("type") : node;
+    const std::string name = type.as_string();
+    const auto method = find_activation_method(name);
+    if (!method) {
+        type.fail("unknown activation '" + name +
+                  "' (known: General, First, Last, Highest, Lowest, Proportional, Threshold)");
+    }
+    Activation activation;
+    activation.method = *method;
+    if (!object) return activation;
+    switch (*method) {
+        case Activation::Method::first:
+        case Activation::Method::last:
+            node.expect_object({"type", "rules", "threshold"});
+            break;
+        case Activation::Method::highest:
+        case Activation::Method::lowest:
+            node.expect_object({"type", "rules"});
+            break;
+        case Activation::Method::threshold:
+            node.expect_object({"type", "comparison", "threshold"});
+            break;
+        case Activation::Method::general:
+        case Activation::Method::proportional:
+            node.expect_object({"type"});
+            break;
+    }
+    if (node.has("rules")) activation.rules = node.at("rules").as_int(0, 1 << 30);
+    if (node.has("threshold")) activation.threshold = node.at("threshold").as_number();
+    if (node.has("comparison")) {
+        const JsonNode n = node.at("comparison");
+        const auto comparison = find_comparison(n.as_string());
+        if (!comparison) n.fail("unknown comparison '" + n.as_string() + "' (known: <, <=, ==, !=, >=, >)");
+        activation.comparison = *comparison;
+    }
+    return activation;
+}
+
 RuleBlockDefinition read_block(const JsonNode& node, EngineDefinition& definition) {
     node.expect_object({"name", "conjunction", "disjunction", "implication", "activation", "rules", "table"});
     RuleBlockDefinition block;
@@ -280,10 +324,7 @@ RuleBlockDefinition read_block(const JsonNode& node, EngineDefinition& definitio
         const JsonNode n = node.at("implication");
         block.implication = at_node(n, [&] { return find_tnorm(n.as_string()); });
     }
-    if (node.has("activation")) {
-        const JsonNode n = node.at("activation");
-        if (n.as_string() != "General") n.fail("unknown activation '" + n.as_string() + "' (known: General)");
-    }
+    if (node.has("activation")) block.activation = read_activation(node.at("activation"));
     if (!node.has("rules") && !node.has("table")) node.fail("a rule block needs \"rules\" or \"table\"");
     if (node.has("rules")) {
         const JsonNode rules = node.at("rules");

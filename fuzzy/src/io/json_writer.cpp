@@ -28,6 +28,29 @@ void common_fields(nlohmann::json& object, const Variable& variable) {
     object["lock_range"] = variable.lock_range;
 }
 
+nlohmann::json activation_json(const Activation& activation) {
+    nlohmann::json object{{"type", std::string(to_string(activation.method))}};
+    switch (activation.method) {
+        case Activation::Method::first:
+        case Activation::Method::last:
+            object["rules"] = activation.rules;
+            object["threshold"] = activation.threshold;
+            break;
+        case Activation::Method::highest:
+        case Activation::Method::lowest:
+            object["rules"] = activation.rules;
+            break;
+        case Activation::Method::threshold:
+            object["comparison"] = std::string(to_string(activation.comparison));
+            object["threshold"] = activation.threshold;
+            break;
+        case Activation::Method::general:
+        case Activation::Method::proportional:
+            return object["type"];
+    }
+    return object;
+}
+
 }  // namespace
 
 std::string to_json(const Engine& engine) {
@@ -49,6 +72,7 @@ std::string to_json(const Engine& engine) {
         common_fields(object, output);
         object["default"] = std::isnan(output.default_value) ? nlohmann::json(nullptr)
                                                              : nlohmann::json(output.default_value);
+        if (output.lock_previous) object["lock_previous"] = true;
         object["aggregation"] = std::string(output.aggregation.name());
         nlohmann::json defuzzifier{{"type", std::string(output.defuzzifier->type_name())}};
         if (output.defuzzifier->resolution() > 0) defuzzifier["resolution"] = output.defuzzifier->resolution();
@@ -64,6 +88,7 @@ std::string to_json(const Engine& engine) {
                               {"disjunction", std::string(block.disjunction.name())},
                               {"implication", std::string(block.implication.name())}};
         if (!block.description.empty()) object["description"] = block.description;
+        if (block.activation != Activation{}) object["activation"] = activation_json(block.activation);
         nlohmann::json rules = nlohmann::json::array();
         for (const Rule& rule : block.rules) rules.push_back(to_string(rule, engine.inputs(), engine.outputs()));
         object["rules"] = std::move(rules);
