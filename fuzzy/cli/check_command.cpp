@@ -81,6 +81,7 @@ void print_summary(std::ostream& out, const Engine& engine) {
         print_variable_header(out, output);
         // Aggregation only matters for Mamdani outputs; a Sugeno output never aggregates sets.
         if (!is_weighted(output)) out << ", aggregation " << output.aggregation.name();
+        if (output.lock_previous) out << ", lock-previous";
         out << ", defuzzifier " << describe_defuzzifier(output) << ", default "
             << format_number(output.default_value, format) << ", " << output.terms.size()
             << " terms\n";
@@ -94,6 +95,7 @@ void print_summary(std::ostream& out, const Engine& engine) {
             << block.rules.size() << " rules, conjunction " << block.conjunction.name()
             << ", disjunction " << block.disjunction.name();
         if (uses_implication(block, engine.outputs())) out << ", implication " << block.implication.name();
+        if (block.activation != Activation{}) out << ", activation " << to_fll(block.activation);
         out << '\n';
     }
     out << "ok: " << engine.inputs().size() << " inputs, " << engine.outputs().size()

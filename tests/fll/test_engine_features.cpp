@@ -303,3 +303,199 @@ TEST_CASE("chained engines: fuzzylite's Laundry matches fuzzylite", "[engine][ch
     CHECK(c.max_difference <= 1e-9);
 }
 #endif
+
+namespace {
+
+// Two blocks: the first sets `p` from `x`, the second tests `p` (and `x`) to set `q`; the
+// third block's first rule tests `q` before any rule of that block implies more of it.
+const char* const kChainedEngine = R"(Engine: chained
+InputVariable: x
+  range: 0.000 1.000
+  term: lo Triangle -1.000 0.000 1.000
+  term: mid Triangle 0.000 0.500 1.000
+  term: hi Triangle 0.000 1.000 2.000
+OutputVariable: p
+  range: 0.000 1.000
+  aggregation: AGGREGATION
+  defuzzifier: Centroid 200
+  default: nan
+  term: small Triangle 0.000 0.250 0.500
+  term: large Triangle 0.500 0.750 1.000
+OutputVariable: q
+  range: 0.000 10.000
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  default: nan
+  term: one Constant 1.000
+  term: five Constant 5.000
+  term: nine Constant 9.000
+RuleBlock: first
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: Minimum
+  activation: General
+  rule: if x is lo then p is small
+  rule: if x is mid then p is large with 0.7
+  rule: if x is hi then p is small with 0.4
+RuleBlock: second
+  conjunction: AlgebraicProduct
+  disjunction: Maximum
+  implication: Minimum
+  activation: SECOND
+  rule: if p is very small then q is one
+  rule: if p is large and x is somewhat hi then q is five
+  rule: if p is small or p is large then q is nine with 0.5
+RuleBlock: third
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: Minimum
+  activation: General
+  rule: if q is nine then p is large with 0.3
+  rule: if x is hi then q is nine
+  rule: if q is nine then q is five with 0.2
+)";
+
+}  // namespace
+
+TEST_CASE("chained engines match fuzzylite: several blocks, hedges, order within a block", "[engine][chained][fuzzylite]") {
+    for (const char* aggregation : {"Maximum", "AlgebraicSum"}) {
+        for (const char* second : {"General", "Highest 1", "Proportional", "Last 2 0.1", "First 1 0.2"}) {
+            DYNAMIC_SECTION(aggregation << ", second block " << second) {
+                const std::string fll =
+                    replace_all(replace_all(kChainedEngine, "AGGREGATION", aggregation), "SECOND", second);
+                const Comparison c = compare_with_fuzzylite(fll, grid_1d(0, 1, 200));
+                INFO("max difference " << c.max_difference);
+                CHECK(c.nan_mismatches == 0);
+                CHECK(c.max_difference <= 1e-9);
+            }
+        }
+    }
+}
+
+TEST_CASE("chained engines: an output tested before it is implied reads 0", "[engine][chained]") {
+    // Rule 1 tests p before rule 2 implies it: it never fires, so q only gets rule 3.
+    const fuzzy::Engine engine = fuzzy::load_fll_from_string(R"(Engine: order
+InputVariable: x
+  range: 0 1
+  term: all Triangle -1 0.5 2
+OutputVariable: p
+  range: 0 1
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  term: c Constant 0.5
+OutputVariable: q
+  range: 0 10
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  term: early Constant 1
+  term: late Constant 9
+RuleBlock:
+  conjunction: Minimum
+  rule: if p is c then q is early
+  rule: if x is all then p is c
+  rule: if p is c then q is late
+)");
+    // x = 0.5: all = 1, so p's term c has degree 1 after rule 2; q = 9 (only rule 3 fired).
+    const std::vector<double> out = engine.evaluate(std::vector<double>{0.5});
+    CHECK(out[0] == 0.5);
+    CHECK(out[1] == 9.0);
+}
+
+TEST_CASE("lock-previous keeps the last value when no rule fires, as fuzzylite", "[engine][lock-previous][fuzzylite]") {
+    // No term covers (0.4, 0.6): there no rule fires. The default is 3 for one output.
+    const std::string fll = R"(Engine: previous
+InputVariable: x
+  range: 0.000 1.000
+  term: lo Triangle -0.100 0.000 0.400
+  term: hi Triangle 0.600 1.000 1.100
+OutputVariable: y
+  range: 0.000 10.000
+  lock-range: LOCK
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  default: 30.000
+  lock-previous: true
+  term: a Constant 2.000
+  term: b Constant 8.000
+OutputVariable: z
+  range: 0.000 1.000
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: nan
+  lock-previous: true
+  term: a Triangle 0.000 0.200 0.400
+  term: b Triangle 0.600 0.800 1.000
+OutputVariable: w
+  range: 0.000 10.000
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  default: 3.000
+  lock-previous: false
+  term: a Constant 2.000
+  term: b Constant 8.000
+RuleBlock:
+  conjunction: Minimum
+  implication: Minimum
+  rule: if x is lo then y is a and z is a and w is a
+  rule: if x is hi then y is b and z is b and w is b
+)";
+    // Starting inside the gap (no previous value yet), then in and out of it.
+    const std::vector<std::vector<double>> rows = {{0.5}, {0.45}, {0.1}, {0.5}, {0.55}, {0.9}, {0.5},
+                                                   {0.3}, {0.52}, {1.0}, {0.49}, {0.0}, {0.5}};
+    for (const char* lock : {"false", "true"}) {
+        DYNAMIC_SECTION("lock-range " << lock) {
+            const std::string text = replace_all(fll, "LOCK", lock);
+            const Comparison c = compare_with_fuzzylite(text, rows);
+            CHECK(c.nan_mismatches == 0);
+            CHECK(c.max_difference <= 1e-12);
+            // By hand: before any rule fired y is its default (30, or 10 when locked into
+            // [0, 10]); afterwards the gap keeps the last value.
+            const fuzzy::Engine engine = fuzzy::load_fll_from_string(text);
+            fuzzy::Workspace workspace = engine.make_workspace();
+            std::vector<double> out(3);
+            engine.evaluate(std::vector<double>{0.5}, out, workspace);
+            CHECK(out[0] == (std::string(lock) == "true" ? 10.0 : 30.0));
+            CHECK(std::isnan(out[1]));
+            CHECK(out[2] == 3.0);
+            engine.evaluate(std::vector<double>{0.9}, out, workspace);
+            CHECK(out[0] == 8.0);
+            const double z = out[1];
+            engine.evaluate(std::vector<double>{0.5}, out, workspace);
+            CHECK(out[0] == 8.0);
+            CHECK(out[1] == z);
+            CHECK(out[2] == 3.0);
+            // A fresh sequence forgets the state; the engine never held it.
+            workspace.reset_state();
+            engine.evaluate(std::vector<double>{0.5}, out, workspace);
+            CHECK(out[0] == (std::string(lock) == "true" ? 10.0 : 30.0));
+            CHECK(std::isnan(out[1]));
+            // evaluate_batch keeps the row order on one workspace.
+            const std::vector<double> batch_in = {0.5, 0.9, 0.5};
+            std::vector<double> batch_out(9);
+            engine.evaluate_batch(batch_in, batch_out, 4);
+            CHECK(batch_out[6] == 8.0);
+            CHECK(batch_out[7] == z);
+        }
+    }
+}
+
+TEST_CASE("engine types are fuzzylite's", "[engine][type][fuzzylite]") {
+    const auto fuzzylite_type = [](const std::string& fll) {
+        std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromString(fll));
+        std::string name;
+        engine->type(&name);
+        return name;
+    };
+    const std::string larsen = replace_all(activation_engine("General"), "implication: Minimum", "implication: AlgebraicProduct");
+    // Only the Mamdani output, so that fuzzylite may call it Larsen.
+    std::string mamdani_only = larsen;
+    mamdani_only.erase(mamdani_only.find("OutputVariable: y"), mamdani_only.find("OutputVariable: m") - mamdani_only.find("OutputVariable: y"));
+    mamdani_only = replace_all(replace_all(mamdani_only, "y is A and s is A and ", ""), "y is B and s is B and ", "");
+    mamdani_only = replace_all(mamdani_only, "y is C and s is C and ", "");
+    CHECK(fuzzylite_type(mamdani_only) == "Larsen");
+    CHECK(fuzzy::to_string(fuzzy::load_fll_from_string(mamdani_only).type()) == "Larsen");
+    const std::string minimum = replace_all(mamdani_only, "AlgebraicProduct", "Minimum");
+    CHECK(fuzzylite_type(minimum) == "Mamdani");
+    CHECK(fuzzy::load_fll_from_string(minimum).type() == fuzzy::EngineType::mamdani);
+    CHECK(fuzzy::load_fll_from_string(larsen).type() == fuzzy::EngineType::hybrid);
+}

@@ -64,6 +64,40 @@ TEST_CASE("fll cli: check, eval, explain and export read .fll files", "[fll][cli
     std::filesystem::remove(fll);
 }
 
+TEST_CASE("fll cli: check reports the engine type, activation and lock-previous", "[fll][cli][check]") {
+    const std::string larsen = R"(Engine: larsen
+InputVariable: x
+  range: 0 1
+  term: lo Triangle 0 0 1
+  term: hi Triangle 0 1 1
+OutputVariable: y
+  range: 0 1
+  lock-previous: true
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  term: lo Triangle 0 0 1
+  term: hi Triangle 0 1 1
+RuleBlock:
+  conjunction: Minimum
+  implication: AlgebraicProduct
+  activation: Highest 1
+  rule: if x is lo then y is lo
+  rule: if x is hi then y is hi
+)";
+    const RunResult check = fuzzy_tool({"check", "--format", "fll", "-"}, larsen);
+    INFO(check.err);
+    REQUIRE(check.status == 0);
+    CHECK(contains(check.out, "type: Larsen\n"));
+    CHECK(contains(check.out, "lock-previous, defuzzifier Centroid"));
+    CHECK(contains(check.out, "implication AlgebraicProduct, activation Highest 1\n"));
+    // The same engine implying by Minimum is plain Mamdani.
+    std::string mamdani = larsen;
+    mamdani.replace(mamdani.find("AlgebraicProduct"), 16, "Minimum");
+    const RunResult plain = fuzzy_tool({"check", "--format", "fll", "-"}, mamdani);
+    REQUIRE(plain.status == 0);
+    CHECK(contains(plain.out, "type: Mamdani\n"));
+}
+
 TEST_CASE("fll cli: --format overrides the extension", "[fll][cli]") {
     const std::filesystem::path txt = fuzzy::test::temp_path("dimmer", ".txt");
     fuzzy::test::write_file(txt, kFll);

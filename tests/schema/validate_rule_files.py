@@ -114,6 +114,10 @@ TABLE = sugeno_table_engine()
 # Accepted by the loader, so they must be accepted by the schema.
 VALID = {
     "base": BASE,
+    "activation_first": edit(BASE, set_in(["rule_blocks", 0, "activation"], {"type": "First", "rules": 2, "threshold": 0.3})),
+    "activation_threshold": edit(BASE, set_in(["rule_blocks", 0, "activation"], {"type": "Threshold", "comparison": "!=", "threshold": 0.5})),
+    "activation_name_only": edit(BASE, set_in(["rule_blocks", 0, "activation"], "Proportional")),
+    "lock_previous": edit(BASE, set_in(["outputs", 0, "lock_previous"], True)),
     "sugeno_table": TABLE,
     "dollar_keys_and_descriptions": edit(BASE, lambda d: (
         d.update({"$comment": "x", "description": "an engine", "type": "mamdani"}),
@@ -190,7 +194,10 @@ INVALID = {
     "unknown_tnorm": edit(BASE, set_in(["rule_blocks", 0, "conjunction"], "Min")),
     "snorm_as_implication": edit(BASE, set_in(["rule_blocks", 0, "implication"], "Maximum")),
     "unknown_aggregation": edit(BASE, set_in(["outputs", 0, "aggregation"], "Max")),
-    "unknown_activation": edit(BASE, set_in(["rule_blocks", 0, "activation"], "Highest")),
+    "unknown_activation": edit(BASE, set_in(["rule_blocks", 0, "activation"], "Often")),
+    "activation_parameter_of_another_method": edit(BASE, set_in(["rule_blocks", 0, "activation"], {"type": "Highest", "threshold": 0.5})),
+    "activation_unknown_comparison": edit(BASE, set_in(["rule_blocks", 0, "activation"], {"type": "Threshold", "comparison": "=>"})),
+    "lock_previous_as_number": edit(BASE, set_in(["outputs", 0, "lock_previous"], 1)),
     "default_as_string": edit(BASE, set_in(["outputs", 0, "default"], "nan")),
     "lock_range_as_number": edit(BASE, set_in(["inputs", 0, "lock_range"], 1)),
     "description_as_number": edit(BASE, set_in(["inputs", 0, "description"], 3)),

@@ -86,6 +86,8 @@ public:
     [[nodiscard]] Workspace make_workspace() const;
 
     /// The fast path: no string lookups, no allocation, no exceptions.
+    /// `workspace` also carries the previous values of lock-previous outputs from one call to
+    /// the next (see Workspace::reset_state); the engine itself holds no state.
     /// `inputs` holds one value per input variable and `outputs` one slot per output, both in
     /// declaration order. If a span is too short, or `workspace` was made by an engine with a
     /// different plan, every available output slot is set to NaN.
@@ -97,7 +99,8 @@ public:
     /// storage passes as `std::span(m.data(), m.size())`). With `threads` > 1 the rows are
     /// split into that many contiguous chunks evaluated in parallel, each with its own
     /// workspace; 0 means std::thread::hardware_concurrency(). Results equal row-by-row
-    /// evaluate() exactly. Throws `fuzzy::Error` if the spans do not hold whole rows of the
+    /// evaluate() exactly. An engine with a lock-previous output runs on one thread, the rows
+    /// in order with one workspace, since each row's result may depend on the previous. Throws `fuzzy::Error` if the spans do not hold whole rows of the
     /// same count.
     void evaluate_batch(std::span<const double> inputs, std::span<double> outputs,
                         unsigned threads = 1) const;

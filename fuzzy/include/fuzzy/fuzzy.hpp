@@ -1,6 +1,7 @@
 #pragma once
 
 /// Umbrella header: everything a user of the library needs.
+#include "fuzzy/activation.hpp"
 #include "fuzzy/engine.hpp"
 #include "fuzzy/error.hpp"
 #include "fuzzy/io/fll_reader.hpp"

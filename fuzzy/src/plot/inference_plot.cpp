@@ -25,7 +25,9 @@ constexpr const char* kInputColour = "#D55E00";
 
 void collect(const Expression& expression, std::vector<const Proposition*>& out) {
     if (expression.kind == Expression::Kind::proposition) {
-        out.push_back(&expression.proposition);
+        // The input panels show input propositions; a chained output's degree is not a
+        // membership of an input value, so it has no panel.
+        if (!expression.proposition.output) out.push_back(&expression.proposition);
         return;
     }
     if (expression.left) collect(*expression.left, out);

@@ -7,7 +7,7 @@ namespace fuzzy {
 /// Which point of the plateau of maximum membership a *OfMaximum defuzzifier returns.
 enum class MaximumPoint { smallest, mean, largest };
 
-/// SmallestOfMaximum, MeanOfMaximum ((smallest + largest) / 2, as fuzzylite) and
+/// SmallestOfMaximum, MeanOfMaximum (the middle of the first plateau at the maximum, as fuzzylite 6) and
 /// LargestOfMaximum over the sampled aggregated set.
 class OfMaximum final : public IntegralDefuzzifier {
 public:

@@ -18,9 +18,8 @@ inline constexpr int kFuzzyliteDefaultResolution = 100;
 ///
 /// Throws `fuzzy::Error` whose source is `source`, whose location is "line:column" (or
 /// "line N" for a whole line) and whose detail says what was expected. What fuzzylite can
-/// express but this library cannot yet (a term type, norm, activation or hedge we lack,
-/// Tsukamoto inference, `lock-previous: true`, disabled variables or rule blocks, an output
-/// used in an antecedent) is an error naming the line, never silently dropped.
+/// express but this library cannot yet (a term type or hedge we lack, Tsukamoto inference,
+/// disabled variables or rule blocks) is an error naming the line, never silently dropped.
 ///
 /// Checks that need the whole engine (valid names, duplicates, ranges, rule syntax) happen
 /// when an `Engine` is built from the result; `load_fll` does that and reports those errors
