@@ -499,3 +499,36 @@ TEST_CASE("engine types are fuzzylite's", "[engine][type][fuzzylite]") {
     CHECK(fuzzy::load_fll_from_string(minimum).type() == fuzzy::EngineType::mamdani);
     CHECK(fuzzy::load_fll_from_string(larsen).type() == fuzzy::EngineType::hybrid);
 }
+
+TEST_CASE("chained engines and lock-previous survive JSON and FLL round trips; explain agrees", "[engine][chained][lock-previous]") {
+    const std::string fll = replace_all(replace_all(kChainedEngine, "AGGREGATION", "Maximum"), "SECOND", "Lowest 2");
+    const fuzzy::Engine engine = fuzzy::load_fll_from_string(
+        replace_all(fll, "  default: nan\n  term: one", "  default: nan\n  lock-previous: true\n  term: one"));
+    REQUIRE(engine.outputs()[1].lock_previous);
+    const fuzzy::Engine from_json = fuzzy::load_engine_from_string(fuzzy::to_json(engine));
+    const fuzzy::Engine from_fll = fuzzy::load_fll_from_string(fuzzy::to_fll(engine));
+    CHECK(from_json.outputs()[1].lock_previous);
+    CHECK(from_fll.outputs()[1].lock_previous);
+    CHECK(fuzzy::to_fll(from_json).find("rule: if p is very small then q is one") != std::string::npos);
+    for (const std::vector<double>& row : grid_1d(0, 1, 50)) {
+        const std::vector<double> expected = engine.evaluate(row);
+        const fuzzy::Explanation explanation = engine.explain(row);
+        for (const fuzzy::Engine* other : {&from_json, &from_fll}) {
+            const std::vector<double> got = other->evaluate(row);
+            for (std::size_t o = 0; o < expected.size(); ++o) {
+                if (std::isnan(expected[o])) {
+                    CHECK(std::isnan(got[o]));
+                } else {
+                    CHECK(got[o] == expected[o]);
+                }
+            }
+        }
+        for (std::size_t o = 0; o < expected.size(); ++o) {
+            if (std::isnan(expected[o])) {
+                CHECK(std::isnan(explanation.outputs[o]));
+            } else {
+                CHECK(explanation.outputs[o] == expected[o]);
+            }
+        }
+    }
+}

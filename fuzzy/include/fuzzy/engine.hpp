@@ -41,7 +41,8 @@ struct FiredRule {
     std::vector<Contribution> contributions;
 };
 
-/// What `Engine::explain()` reports: the fired rules, in rule order, and the outputs.
+/// What `Engine::explain()` reports: the fired rules, in the order they fired (rule order,
+/// except that Last runs backwards and Highest / Lowest fire by degree), and the outputs.
 struct Explanation {
     std::vector<double> inputs;   ///< after NaN/infinity handling and range locking
     std::vector<FiredRule> fired;
