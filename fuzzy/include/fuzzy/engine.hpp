@@ -16,9 +16,10 @@
 
 namespace fuzzy {
 
-/// How the consequents are combined: fuzzy sets (Mamdani), crisp values (Takagi-Sugeno), or
-/// both in one engine (hybrid: some outputs of each kind).
-enum class EngineType { mamdani, takagi_sugeno, hybrid };
+/// How the consequents are combined, named as fuzzylite's Engine::type() names it: fuzzy sets
+/// (Mamdani; Larsen when every rule block implies by AlgebraicProduct), crisp values
+/// (Takagi-Sugeno), or both in one engine (hybrid: some outputs of each kind).
+enum class EngineType { mamdani, larsen, takagi_sugeno, hybrid };
 
 [[nodiscard]] std::string_view to_string(EngineType type) noexcept;
 
@@ -40,7 +41,8 @@ struct FiredRule {
     std::vector<Contribution> contributions;
 };
 
-/// What `Engine::explain()` reports: the fired rules, in rule order, and the outputs.
+/// What `Engine::explain()` reports: the fired rules, in the order they fired (rule order,
+/// except that Last runs backwards and Highest / Lowest fire by degree), and the outputs.
 struct Explanation {
     std::vector<double> inputs;   ///< after NaN/infinity handling and range locking
     std::vector<FiredRule> fired;
@@ -85,6 +87,8 @@ public:
     [[nodiscard]] Workspace make_workspace() const;
 
     /// The fast path: no string lookups, no allocation, no exceptions.
+    /// `workspace` also carries the previous values of lock-previous outputs from one call to
+    /// the next (see Workspace::reset_state); the engine itself holds no state.
     /// `inputs` holds one value per input variable and `outputs` one slot per output, both in
     /// declaration order. If a span is too short, or `workspace` was made by an engine with a
     /// different plan, every available output slot is set to NaN.
@@ -96,7 +100,8 @@ public:
     /// storage passes as `std::span(m.data(), m.size())`). With `threads` > 1 the rows are
     /// split into that many contiguous chunks evaluated in parallel, each with its own
     /// workspace; 0 means std::thread::hardware_concurrency(). Results equal row-by-row
-    /// evaluate() exactly. Throws `fuzzy::Error` if the spans do not hold whole rows of the
+    /// evaluate() exactly. An engine with a lock-previous output runs on one thread, the rows
+    /// in order with one workspace, since each row's result may depend on the previous. Throws `fuzzy::Error` if the spans do not hold whole rows of the
     /// same count.
     void evaluate_batch(std::span<const double> inputs, std::span<double> outputs,
                         unsigned threads = 1) const;
