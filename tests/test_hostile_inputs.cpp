@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,12 +17,17 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
 #ifdef FUZZY_CLI_PATH
 #include <sys/wait.h>
-#include <unistd.h>
 #endif
 
+#include <sys/resource.h>
+
+#include "fuzzy/engine_definition.hpp"
 #include "fuzzy/error.hpp"
+#include "fuzzy/io/fld_reader.hpp"
+#include "fuzzy/io/fll_reader.hpp"
 #include "fuzzy/io/json_loader.hpp"
 #include "fuzzy/rule.hpp"
 
@@ -102,6 +108,30 @@ std::string load_message(const std::string& json, const std::string& name) {
     }
 }
 
+// Like load_message, for FLL text. The whole message (Error::message(), not what()), so
+// that a NUL byte quoted in it is checked too.
+std::string load_fll_message(const std::string& fll, const std::string& name) {
+    try {
+        const fuzzy::Engine engine = fuzzy::load_fll_from_string(fll, name);
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const double inf = std::numeric_limits<double>::infinity();
+        for (const double value : {0.0, nan, inf, -inf, 5e-324, -1e308}) {
+            (void)engine.evaluate(std::vector<double>(engine.inputs().size(), value));
+        }
+        return "";
+    } catch (const fuzzy::Error& error) {
+        return error.message();
+    }
+}
+
+// Peak resident memory of this process so far, in MB (ctest runs each test case in a process
+// of its own, so this is the test's own peak).
+double peak_rss_mb() {
+    rusage usage{};
+    ::getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
 // Text of a small valid engine whose description is `description_bytes` long.
 std::string engine_with_description(std::size_t description_bytes) {
     return R"({"name": "large", "description": ")" + std::string(description_bytes, 'x') + R"(",
@@ -148,6 +178,48 @@ TEST_CASE("every hostile rule file gives its documented outcome in bounded time"
     }
 }
 
+TEST_CASE("every hostile FLL file gives its documented outcome in bounded time", "[hostile][fll]") {
+    const std::vector<Case> cases = manifest("fll");
+    REQUIRE(cases.size() >= 20);
+    for (const Case& c : cases) {
+        INFO(c.file << " (" << c.kind << "): expected '" << c.expected << "'");
+        const std::string fll = read_file(kHostileDir / c.file);
+        const auto start = std::chrono::steady_clock::now();
+        const std::string message = load_fll_message(fll, c.file);
+        CHECK(seconds_since(start) < kFileSeconds);
+        if (c.kind == "fll-loads") {
+            CHECK(message.empty());
+        } else {
+            INFO("got '" << message << "'");
+            CHECK(message.find(c.expected) != std::string::npos);
+            CHECK(message.rfind(c.file + ":", 0) == 0);
+        }
+    }
+}
+
+TEST_CASE("the hostile corpus: every file is listed with its outcome, and every listed file exists",
+          "[hostile]") {
+    std::vector<std::string> listed;
+    for (const std::string kind : {"engine", "scenario", "fld", "fll"}) {
+        for (const Case& c : manifest(kind)) {
+            CHECK(std::filesystem::is_regular_file(kHostileDir / c.file));
+            CHECK_FALSE(c.expected.empty());
+            listed.push_back(c.file);
+        }
+    }
+    std::vector<std::string> present;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(kHostileDir)) {
+        if (!entry.is_regular_file() || entry.path().filename() == "expected.tsv") continue;
+        present.push_back(std::filesystem::relative(entry.path(), kHostileDir).generic_string());
+    }
+    std::sort(listed.begin(), listed.end());
+    std::sort(present.begin(), present.end());
+    CHECK(std::adjacent_find(listed.begin(), listed.end()) == listed.end());  // no file twice
+    CHECK(listed == present);
+    // docs/reliability.md quotes this count.
+    CHECK(present.size() == 164);
+}
+
 TEST_CASE("every hostile FLD table gives its documented outcome", "[hostile][cli]") {
 #ifdef FUZZY_CLI_PATH
     const std::vector<Case> cases = manifest("fld");
@@ -189,49 +261,135 @@ TEST_CASE("every hostile FLD table gives its documented outcome", "[hostile][cli
 #endif
 #endif
 
-TEST_CASE("a table of a million cells loads in bounded time", "[hostile][io][large]") {
-    // 1024 x 1024 cells over four inputs of 32 terms, Takagi-Sugeno constants 0..6. Loading
-    // costs about 1.4 KB and, in a Debug build, 45 us per cell (docs/reliability.md); under
-    // AddressSanitizer, which multiplies both, the table is 512 x 512 so that the sanitizer job
-    // stays within the memory of a CI machine.
-#ifdef FUZZY_TEST_ASAN
-    constexpr int kTerms = 16;
-#else
-    constexpr int kTerms = 32;
-#endif
-    std::string terms;
-    for (int t = 0; t < kTerms; ++t) {
-        terms += std::string(t ? "," : "") + R"({"name": "t)" + std::to_string(t) +
-                 R"(", "type": "Triangle", "parameters": [)" + std::to_string(t - 1) + "," +
-                 std::to_string(t) + "," + std::to_string(t + 1) + "]}";
+namespace {
+
+// A Takagi-Sugeno table over four inputs of `terms` Triangles each, `rows` two of them and
+// `columns` the other two; cell (r, c) is the constant (r * c) % 7.
+std::string table_engine(int terms) {
+    std::string term_list;
+    for (int t = 0; t < terms; ++t) {
+        term_list += std::string(t ? "," : "") + R"({"name": "t)" + std::to_string(t) +
+                     R"(", "type": "Triangle", "parameters": [)" + std::to_string(t - 1) + "," +
+                     std::to_string(t) + "," + std::to_string(t + 1) + "]}";
     }
-    std::string json = R"({"name": "million", "inputs": [)";
+    std::string json = R"({"name": "table", "inputs": [)";
     for (const char* name : {"a", "b", "c", "d"}) {
         json += std::string(name[0] == 'a' ? "" : ",") + R"({"name": ")" + name + R"(", "range": [0, )" +
-                std::to_string(kTerms) + R"(], "terms": [)" + terms + "]}";
+                std::to_string(terms) + R"(], "terms": [)" + term_list + "]}";
     }
     json += R"(], "outputs": [{"name": "y", "range": [0, 10], "defuzzifier": "WeightedAverage",
                "terms": [{"name": "k", "type": "Constant", "parameters": [1]}]}],
                "rule_blocks": [{"table": {"rows": ["a", "b"], "columns": ["c", "d"], "output": "y", "cells": [)";
-    for (int r = 0; r < kTerms * kTerms; ++r) {
+    for (int r = 0; r < terms * terms; ++r) {
         json += r ? ",[" : "[";
-        for (int c = 0; c < kTerms * kTerms; ++c) {
-            json += (c ? "," : "") + std::to_string((r * c) % 7);
-        }
+        for (int c = 0; c < terms * terms; ++c) json += (c ? "," : "") + std::to_string((r * c) % 7);
         json += "]";
     }
-    json += "]}}]}";
+    return json + "]}}]}";
+}
 
+}  // namespace
+
+TEST_CASE("a table of a million cells is refused before its cells are read", "[hostile][io][large]") {
+    // Loading 1024 x 1024 cells took about 45 s and 1.4 GB in a Debug build before the limit;
+    // now the sizes of the axes decide, before any cell becomes a rule.
+    const std::string json = table_engine(32);
     const auto start = std::chrono::steady_clock::now();
-    const fuzzy::Engine engine = fuzzy::load_engine_from_string(json, "million");
-    const double load_seconds = seconds_since(start);
+    CHECK_THAT(load_message(json, "million"),
+               Catch::StartsWith("million:/rule_blocks/0/table: a table of 1024 x 1024 = 1048576 cells "
+                                 "(a x b = 32 x 32; c x d = 32 x 32) exceeds the limit of 100000 rules"));
+    WARN("refused a " << json.size() / 1000000.0 << " MB table in " << seconds_since(start) << " s");
+}
+
+TEST_CASE("a table just under the rule limit loads and evaluates", "[hostile][io][large]") {
+    // 17^4 = 83521 cells, the largest four-input square table under kMaxRules.
+    constexpr int kTerms = 17;
+    static_assert(std::size_t{kTerms * kTerms} * (kTerms * kTerms) <= fuzzy::kMaxRules);
+    const std::string json = table_engine(kTerms);
+    const auto start = std::chrono::steady_clock::now();
+    const fuzzy::Engine engine = fuzzy::load_engine_from_string(json, "table");
     WARN(engine.rule_count() << "-cell table (" << json.size() / 1000000.0 << " MB): loaded in "
-                             << load_seconds << " s");
-    CHECK(load_seconds < kLargeSeconds);
+                             << seconds_since(start) << " s, peak RSS " << peak_rss_mb() << " MB");
     CHECK(engine.rule_count() == std::size_t{kTerms * kTerms} * (kTerms * kTerms));
     // Rule (a, b, c, d) = (1, 2, 3, 4) sits in row 1 * kTerms + 2, column 3 * kTerms + 4.
     const std::vector<double> outputs = engine.evaluate(std::vector<double>{1, 2, 3, 4});
     CHECK(outputs[0] == Approx(((1 * kTerms + 2) * (3 * kTerms + 4)) % 7));
+}
+
+TEST_CASE("more rules than the limit are refused before any is parsed", "[hostile][io][large]") {
+    // Two blocks of plain rules, 100001 in all: only the total is over the limit.
+    fuzzy::EngineDefinition definition = fuzzy::read_engine_definition(engine_with_rule("if x is lo then y is small"));
+    definition.rule_blocks.push_back(definition.rule_blocks.front());
+    definition.rule_blocks[0].rules.assign(fuzzy::kMaxRules / 2 + 1, "if x is lo then y is small");
+    definition.rule_blocks[0].rule_locations.clear();
+    definition.rule_blocks[1].rules.assign(fuzzy::kMaxRules / 2, "if x is lo then y is small");
+    definition.rule_blocks[1].rule_locations.clear();
+    try {
+        const fuzzy::Engine engine(definition);
+        FAIL("an engine of " << fuzzy::kMaxRules + 1 << " rules was built");
+    } catch (const fuzzy::Error& error) {
+        CHECK(error.location() == "/rule_blocks");
+        CHECK(error.detail() == "an engine holds at most 100000 rules, this one has 100001");
+    }
+    // At the limit it builds.
+    definition.rule_blocks[0].rules.pop_back();
+    CHECK(fuzzy::Engine(definition).rule_count() == fuzzy::kMaxRules);
+}
+
+TEST_CASE("a 100 MB rule file on disk loads, or fails, in bounded time and memory", "[hostile][io][large]") {
+    constexpr std::size_t kBytes = 100'000'000;
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("fuzzy_hostile_100mb_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path path = dir / "large.json";
+    const auto write = [&](const std::string& text) {
+        std::ofstream file(path, std::ios::binary | std::ios::trunc);
+        file << text;
+        REQUIRE(file);
+    };
+    SECTION("valid: a 100 MB description") {
+        write(engine_with_description(kBytes));
+        const auto start = std::chrono::steady_clock::now();
+        const fuzzy::Engine engine = fuzzy::load_engine(path);
+        CHECK(engine.description().size() == kBytes);
+        CHECK(engine.evaluate(std::vector<double>{0.5}).size() == 1);
+        WARN("100 MB rule file loaded in " << seconds_since(start) << " s, peak RSS " << peak_rss_mb() << " MB");
+    }
+    SECTION("truncated: the error names the file and the last line") {
+        write(engine_with_description(kBytes).substr(0, kBytes + 100));
+        try {
+            (void)fuzzy::load_engine(path);
+            FAIL("a truncated file loaded");
+        } catch (const fuzzy::Error& error) {
+            CHECK(error.source() == path.string());
+            CHECK_THAT(error.message(), Catch::Contains(":2:") && Catch::Contains("invalid JSON: syntax error"));
+        }
+    }
+#ifndef FUZZY_TEST_ASAN
+    // The file is read once and parsed once: a few times its size, never more. (Not under
+    // AddressSanitizer, whose shadow memory and quarantine change the figure.)
+    CHECK(peak_rss_mb() < 1000.0);
+#endif
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a 100 MB FLD table fails at its last line, with no output", "[hostile][io][large]") {
+    const fuzzy::Engine engine = fuzzy::load_engine(std::string(FUZZY_RULES_DIR) + "/track_keeping.json");
+    std::string text = "d\n";
+    text.reserve(100'000'010);
+    while (text.size() < 100'000'000) text += "0.5\n";
+    const std::size_t rows = (text.size() - 2) / 4;  // the header is 2 bytes, each row 4
+    text += "abc\n";
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        (void)fuzzy::read_fld(engine, text, "large.fld");
+        FAIL("a table with a bad last row was read");
+    } catch (const fuzzy::Error& error) {
+        CHECK(error.location() == std::to_string(rows + 2));  // the header is line 1
+        CHECK(error.detail() == "malformed data row: 'abc' is not a number (column 1)");
+    }
+    WARN("100 MB FLD table (" << rows << " rows) refused in " << seconds_since(start) << " s, peak RSS "
+                              << peak_rss_mb() << " MB");
 }
 
 TEST_CASE("a 20 MB rule file loads, or fails, in bounded time", "[hostile][io][large]") {

@@ -148,8 +148,17 @@ std::vector<double> parse_assignments(const Engine& engine,
 std::string one_line(std::string_view text) {
     std::string result;
     for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
         if (c == '\r') continue;
-        result += c == '\n' ? ' ' : c;
+        if (c == '\n') {
+            result += ' ';
+        } else if (byte < 0x20 || byte == 0x7f) {
+            char escaped[5];
+            std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned>(byte));
+            result += escaped;
+        } else {
+            result += c;
+        }
     }
     while (!result.empty() && result.back() == ' ') result.pop_back();
     return result;

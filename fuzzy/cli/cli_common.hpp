@@ -24,7 +24,12 @@ inline constexpr int kExitUsage = 2;
 /// A usage or input error; its message becomes the single stderr line "fuzzy: <message>".
 class UsageError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit UsageError(const std::string& message) : std::runtime_error(message), message_(message) {}
+    /// The whole message; what() ends at a NUL byte.
+    [[nodiscard]] const std::string& message() const noexcept { return message_; }
+
+private:
+    std::string message_;
 };
 
 /// A subcommand: its CLI11 node and what to do when it was given.
@@ -88,7 +93,9 @@ void write_output_file(const std::string& text, const std::string& path);
 /// "a, b, c": for messages that list what would have been accepted.
 [[nodiscard]] std::string join_input_names(const Engine& engine);
 
-/// Replaces line breaks so that every diagnostic stays on one line.
+/// Replaces line breaks so that every diagnostic stays on one line, and writes other control
+/// bytes (NUL, ESC, ...) as "\\xHH" so that a message quoting a file shows them instead of
+/// being cut or garbling the terminal.
 [[nodiscard]] std::string one_line(std::string_view text);
 
 /// "[0, 5]"

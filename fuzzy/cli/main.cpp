@@ -59,10 +59,11 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
         if (!std::cout) return fail("cannot write to standard output", fuzzy::cli::kExitUsage);
         return 0;
     } catch (const fuzzy::cli::UsageError& error) {
-        return fail(error.what(), fuzzy::cli::kExitUsage);
+        return fail(error.message(), fuzzy::cli::kExitUsage);
     } catch (const fuzzy::Error& error) {
         // Rule-file problems are input errors: the message names file, location and detail.
-        return fail(error.what(), fuzzy::cli::kExitUsage);
+        // message(), not what(): a detail quoting a NUL byte would end there.
+        return fail(error.message(), fuzzy::cli::kExitUsage);
     } catch (const std::exception& error) {
         return fail(fuzzy::cli::cat({"internal error: ", error.what()}), 1);
     }

@@ -19,4 +19,6 @@ Error::Error(std::string source, std::string location, std::string detail)
       location_(std::move(location)),
       detail_(std::move(detail)) {}
 
+std::string Error::message() const { return join(source_, location_, detail_); }
+
 }  // namespace fuzzy

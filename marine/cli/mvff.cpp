@@ -34,6 +34,9 @@ int simulate_command(const std::filesystem::path& scenario_file, const std::file
               << s.time_min << " min; wrote " << (out / "trajectory.csv").string() << ", "
               << (out / "summary.json").string() << ", " << (out / "trajectory.svg").string()
               << "\n";
+    if (const std::string warning = marine::circling_warning(s); !warning.empty()) {
+        std::cout << scenario.name << ": warning: " << warning << "\n";
+    }
     return 0;
 }
 

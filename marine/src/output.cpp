@@ -69,6 +69,17 @@ std::string summary_json(const SimulationResult& result) {
     j["max_abs_rudder_deg"] = s.max_abs_rudder_deg;
     j["avoidance_time_min"] = s.avoidance_time_min;
     j["finite"] = s.finite;
+    if (s.circling) {
+        const CirclingReport& c = *s.circling;
+        j["circling"] = {{"detected_min", c.detected_min},
+                         {"since_min", c.since_min},
+                         {"heading_change_deg", c.heading_change_deg},
+                         {"progress_nm", c.progress_nm},
+                         {"position_nm", {c.position_nm.x(), c.position_nm.y()}},
+                         {"leg", c.leg}};
+    } else {
+        j["circling"] = nullptr;
+    }
     j["safety_radius_nm"] = sc.safety_radius_nm;
     j["collision_radius_nm"] = sc.collision_radius_nm;
     j["mode"] = {{"S", sc.track.mode_s}, {"max", sc.track.mode_max}};
@@ -85,6 +96,17 @@ std::string summary_json(const SimulationResult& result) {
                                   {"obstacle_at_min", {o.obstacle_at_min.x(), o.obstacle_at_min.y()}}});
     }
     return j.dump(2) + "\n";
+}
+
+std::string circling_warning(const Summary& summary) {
+    if (!summary.circling) return "";
+    const CirclingReport& c = *summary.circling;
+    std::ostringstream out;
+    out << std::setprecision(4) << "the ship circled: heading changed " << c.heading_change_deg
+        << " deg between t = " << c.since_min << " and " << c.detected_min << " min with "
+        << c.progress_nm << " nm of progress along the track (leg " << c.leg << ", at ("
+        << c.position_nm.x() << ", " << c.position_nm.y() << ") nm)";
+    return out.str();
 }
 
 void write_text_file(const std::filesystem::path& path, const std::string& text) {

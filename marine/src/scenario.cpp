@@ -294,6 +294,11 @@ Scenario parse_scenario(std::string_view text, std::string_view source_name,
         s.controller.kd_min = c->number("kd", s.controller.kd_min);
     }
     if (auto a = r.optional_object("avoidance")) read_avoidance(*a, s);
+    if (auto w = r.optional_object("watchdog")) {
+        s.watchdog.window_min = w->positive("window_min", s.watchdog.window_min);
+        s.watchdog.turn_deg = w->positive("turn_deg", s.watchdog.turn_deg);
+        s.watchdog.min_progress_nm = w->non_negative("min_progress_nm", s.watchdog.min_progress_nm);
+    }
 
     std::string tk = "track_keeping.json";
     std::string ca = "collision_avoidance.json";

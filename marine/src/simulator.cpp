@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 
 #include "fuzzy/io/json_loader.hpp"
@@ -58,6 +59,37 @@ SimulationResult simulate(const Scenario& sc, const RuleEngines& engines) {
     AvoidanceOutput av;
     double unwrapped = ship.heading_rad, min_unwrapped = unwrapped, max_unwrapped = unwrapped;
     bool left_tolerance = false;  // the rejoin metric needs the ship to have been away first
+
+    // Watchdog: at every outer step, the unwrapped heading and the progress along the whole
+    // track (finished legs plus the along-track position on the current one), kept for
+    // `watchdog.window_min`.
+    struct Mark {
+        double time_min;
+        double heading_rad;
+        double progress_nm;
+    };
+    std::deque<Mark> marks;
+    std::vector<double> leg_offset_nm(sc.waypoints.size(), 0.0);
+    for (std::size_t i = 1; i < sc.waypoints.size(); ++i) {
+        leg_offset_nm[i] = leg_offset_nm[i - 1] + (sc.waypoints[i] - sc.waypoints[i - 1]).norm();
+    }
+    const double turn_rad = deg_to_rad(sc.watchdog.turn_deg);
+    auto watch = [&](double now, const Eigen::Vector2d& pos) {
+        const double progress =
+            leg_offset_nm[route.leg()] +
+            leg_geometry(route.leg_start(), route.leg_end(), pos).along_track_nm;
+        while (!marks.empty() && now - marks.front().time_min > sc.watchdog.window_min) marks.pop_front();
+        marks.push_back({now, unwrapped, progress});
+        if (sum.circling) return;
+        for (const Mark& m : marks) {
+            if (std::abs(unwrapped - m.heading_rad) >= turn_rad &&
+                progress - m.progress_nm < sc.watchdog.min_progress_nm) {
+                sum.circling = CirclingReport{now,  m.time_min, rad_to_deg(unwrapped - m.heading_rad),
+                                              progress - m.progress_nm, pos, route.leg()};
+                return;
+            }
+        }
+    };
 
     auto track_distances = [&](double t) {
         const Eigen::Vector2d own(ship.x_nm, ship.y_nm);
@@ -118,6 +150,7 @@ SimulationResult simulate(const Scenario& sc, const RuleEngines& engines) {
             psi_d = wrap_rad(base + av.offset_rad);
             if (av.active) sum.avoidance_time_min += dt_outer;
             record(t);
+            watch(t, pos);
 
             const double abs_d = std::abs(tk.cross_track_nm);
             if (route.leg() == 0 && !sum.rejoin_along_track_nm) {

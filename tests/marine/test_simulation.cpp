@@ -50,6 +50,7 @@ TEST_CASE("simulation A: escape, then an ordered family of returns for S = 0..10
             previous_length = r.summary.path_length_nm;
         }
         CHECK(r.summary.heading_span_deg < 360.0);
+        CHECK_FALSE(r.summary.circling);
     }
 }
 
@@ -67,6 +68,7 @@ TEST_CASE("simulations B and C1-C8 with the default base: clear passes, back on 
         CHECK(r.summary.reached_goal);
         CHECK(r.summary.final_cross_track_nm < 1.0);
         CHECK(r.summary.heading_span_deg < 360.0);
+        CHECK_FALSE(r.summary.circling);  // the watchdog stays quiet on the paper's runs
     }
 }
 

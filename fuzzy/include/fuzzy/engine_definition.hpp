@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -7,6 +8,12 @@
 #include "fuzzy/variable.hpp"
 
 namespace fuzzy {
+
+/// The most rules an engine may hold, over all its blocks (a table's cells count as rules).
+/// Building an engine costs about 1.4 KB and, in a Debug build, 45 us per rule, so this bounds
+/// what a hostile file can make the loader spend (about 140 MB and 5 s); larger rule bases are
+/// refused with an error saying so rather than loaded slowly (docs/reliability.md).
+inline constexpr std::size_t kMaxRules = 100'000;
 
 /// A rule block before its rules are parsed: rules are text, as in a rule file.
 struct RuleBlockDefinition {

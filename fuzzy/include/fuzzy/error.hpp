@@ -20,6 +20,9 @@ public:
     [[nodiscard]] const std::string& location() const noexcept { return location_; }
     /// What was wrong and what was expected, without the source and location prefix.
     [[nodiscard]] const std::string& detail() const noexcept { return detail_; }
+    /// The same text as `what()`, but whole: `what()` is a C string and ends at the first NUL
+    /// byte, which a message quoting a file's content may contain.
+    [[nodiscard]] std::string message() const;
 
 private:
     std::string source_;

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "engine/plan.hpp"
@@ -34,12 +35,58 @@ std::string format_number(double value) {
     return buffer;
 }
 
+// Offset of the first byte that is not part of well-formed UTF-8 (no overlong forms, no
+// surrogates, nothing above U+10FFFF), or npos. The JSON writer, plots and terminals all need
+// UTF-8; the JSON reader enforces it, but an FLL file or a caller's EngineDefinition may not.
+std::size_t invalid_utf8_offset(const std::string& text) noexcept {
+    const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const unsigned char lead = byte(i);
+        std::size_t length = 0;
+        unsigned char low = 0x80, high = 0xbf;  // allowed range of the second byte
+        if (lead < 0x80) {
+            ++i;
+            continue;
+        }
+        if (lead >= 0xc2 && lead <= 0xdf) {
+            length = 2;
+        } else if (lead >= 0xe0 && lead <= 0xef) {
+            length = 3;
+            if (lead == 0xe0) low = 0xa0;
+            if (lead == 0xed) high = 0x9f;
+        } else if (lead >= 0xf0 && lead <= 0xf4) {
+            length = 4;
+            if (lead == 0xf0) low = 0x90;
+            if (lead == 0xf4) high = 0x8f;
+        } else {
+            return i;
+        }
+        if (i + length > text.size()) return i;
+        if (byte(i + 1) < low || byte(i + 1) > high) return i;
+        for (std::size_t k = 2; k < length; ++k) {
+            if (byte(i + k) < 0x80 || byte(i + k) > 0xbf) return i;
+        }
+        i += length;
+    }
+    return std::string::npos;
+}
+
 class Validator {
 public:
     explicit Validator(const EngineDefinition& definition) : definition_(definition) {}
 
     [[noreturn]] void fail(const std::string& pointer, const std::string& detail) const {
         throw Error(definition_.source, pointer, detail);
+    }
+
+    void check_text(const std::string& text, const std::string& pointer) const {
+        const std::size_t offset = invalid_utf8_offset(text);
+        if (offset == std::string::npos) return;
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(text[offset])));
+        fail(pointer, "expected UTF-8 text, found the byte " + std::string(hex) + " at offset " +
+                          std::to_string(offset) + " that is not part of a UTF-8 character");
     }
 
     void check_name(const std::string& name, const std::string& pointer, const char* what) const {
@@ -96,9 +143,13 @@ public:
                 fail(pointer + "/name", "duplicate variable name '" + name + "' (first at " + it->second + ")");
             }
         };
+        check_text(definition_.name, "/name");
+        check_text(definition_.description, "/description");
         for (std::size_t i = 0; i < definition_.inputs.size(); ++i) {
             const InputVariable& input = definition_.inputs[i];
             const std::string pointer = "/inputs/" + std::to_string(i);
+            check_text(input.unit, pointer + "/unit");
+            check_text(input.description, pointer + "/description");
             check_name(input.name, pointer + "/name", "variable");
             check_unique(input.name, pointer);
             check_range(input.range, pointer + "/range");
@@ -108,6 +159,8 @@ public:
         for (std::size_t o = 0; o < definition_.outputs.size(); ++o) {
             const OutputVariable& output = definition_.outputs[o];
             const std::string pointer = "/outputs/" + std::to_string(o);
+            check_text(output.unit, pointer + "/unit");
+            check_text(output.description, pointer + "/description");
             check_name(output.name, pointer + "/name", "variable");
             check_unique(output.name, pointer);
             check_range(output.range, pointer + "/range");
@@ -132,6 +185,8 @@ public:
         std::size_t rules = 0;
         for (std::size_t b = 0; b < definition_.rule_blocks.size(); ++b) {
             const RuleBlockDefinition& block = definition_.rule_blocks[b];
+            check_text(block.name, "/rule_blocks/" + std::to_string(b) + "/name");
+            check_text(block.description, "/rule_blocks/" + std::to_string(b) + "/description");
             if (block.rules.empty()) {
                 fail("/rule_blocks/" + std::to_string(b), "a rule block needs at least one rule");
             }
@@ -141,6 +196,10 @@ public:
             rules += block.rules.size();
         }
         if (rules == 0) fail("/rule_blocks", "an engine needs at least one rule");
+        if (rules > kMaxRules) {
+            fail("/rule_blocks", "an engine holds at most " + std::to_string(kMaxRules) +
+                                     " rules, this one has " + std::to_string(rules));
+        }
     }
 
 private:

@@ -650,6 +650,8 @@ private:
         definition.name = name_;
         definition.description = description_;
         const std::string root = at(engine_line_ != 0 ? engine_line_ : 1, 1);
+        locations_.emplace_back("/name", root);
+        locations_.emplace_back("/description", root);  // (the Engine's line: close enough)
         locations_.emplace_back("/inputs", root);
         locations_.emplace_back("/outputs", root);
         locations_.emplace_back("/rule_blocks", root);

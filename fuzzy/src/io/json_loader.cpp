@@ -173,6 +173,12 @@ TableAxis read_axis(const JsonNode& node, const std::vector<InputVariable>& inpu
         } else {
             for (const auto& named : inputs[index].terms) terms.push_back(named.name);
         }
+        // Checked here, before any cell is read or the product can overflow.
+        if (axis.size > kMaxRules / terms.size()) {
+            node.fail("the table would have more than " + std::to_string(kMaxRules) +
+                      " cells along this axis alone (an engine holds at most " +
+                      std::to_string(kMaxRules) + " rules)");
+        }
         axis.size *= terms.size();
         names += (names.empty() ? "" : " x ") + name;
         sizes += (sizes.empty() ? "" : " x ") + std::to_string(terms.size());
@@ -211,6 +217,14 @@ void read_table(const JsonNode& node, EngineDefinition& definition, RuleBlockDef
         output_node.fail("unknown output '" + output_name + "' (known outputs: " + known + ")");
     }
     const JsonNode cells = node.at("cells");
+    // Both sizes are at most kMaxRules, so the product fits; refusing before expanding the
+    // cells into rules is what keeps a huge table cheap to reject.
+    if (rows.size * columns.size > kMaxRules) {
+        node.fail("a table of " + std::to_string(rows.size) + " x " + std::to_string(columns.size) +
+                  " = " + std::to_string(rows.size * columns.size) + " cells (" + rows.description +
+                  "; " + columns.description + ") exceeds the limit of " + std::to_string(kMaxRules) +
+                  " rules an engine holds");
+    }
     if (cells.array_size() != rows.size) {
         cells.fail("expected " + std::to_string(rows.size) + " rows (" + rows.description + "), got " +
                    std::to_string(cells.array_size()));

@@ -14,6 +14,10 @@ namespace marine {
 /// The summary as pretty-printed JSON (fields documented in docs/marine.md).
 [[nodiscard]] std::string summary_json(const SimulationResult& result);
 
+/// One line describing the watchdog's circling report ("the ship circled: ..."), or "" when
+/// the ship did not circle; `mvff simulate` prints it as a warning.
+[[nodiscard]] std::string circling_warning(const Summary& summary);
+
 /// Writes trajectory.csv, summary.json and trajectory.svg into `dir` (created if needed).
 /// Throws std::runtime_error if a file cannot be written.
 void write_run(const SimulationResult& result, const std::filesystem::path& dir);

@@ -35,6 +35,16 @@ struct ObstacleSpec {
     }
 };
 
+/// When the simulator's watchdog calls a ship circling (`Summary::circling`): its heading
+/// turned by `turn_deg` or more, net, within `window_min` while it advanced along the track
+/// by less than `min_progress_nm`. JSON: "watchdog": {"window_min", "turn_deg",
+/// "min_progress_nm"}.
+struct WatchdogSettings {
+    double window_min = 30.0;
+    double turn_deg = 360.0;
+    double min_progress_nm = 0.5;
+};
+
 /// An encounter scenario: everything a simulation needs (units: nm, min, deg).
 /// The JSON format is described in docs/marine.md; only `own_ship` and `waypoints` are
 /// required, and every other field has the default written here.
@@ -65,6 +75,7 @@ struct Scenario {
     CourseControllerSettings controller;     ///< "controller": {kp, ki, kd}
     CollisionAvoidanceSettings avoidance;    ///< "avoidance": {...}
     bool avoidance_enabled = true;           ///< avoidance.enabled
+    WatchdogSettings watchdog;               ///< "watchdog": {...}
 
     std::filesystem::path track_keeping_rules;        ///< resolved path of rules.track_keeping
     std::filesystem::path collision_avoidance_rules;  ///< resolved path of rules.collision_avoidance

@@ -36,6 +36,16 @@ struct ObstacleSummary {
     Eigen::Vector2d obstacle_at_min{0.0, 0.0};  ///< obstacle position at the CPA
 };
 
+/// What the watchdog saw when it first found the ship circling (see `WatchdogSettings`).
+struct CirclingReport {
+    double detected_min = 0.0;          ///< when the circle was complete
+    double since_min = 0.0;             ///< start of the window in which it turned
+    double heading_change_deg = 0.0;    ///< net (signed) heading change since `since_min`
+    double progress_nm = 0.0;           ///< along-track progress since `since_min` (may be < 0)
+    Eigen::Vector2d position_nm{0.0, 0.0};  ///< own ship at `detected_min`
+    std::size_t leg = 0;                ///< the leg it was on
+};
+
 /// The figures `summary.json` reports.
 struct Summary {
     /// Own ship to any obstacle over the run, nm; empty without obstacles.
@@ -56,6 +66,9 @@ struct Summary {
     double max_abs_rudder_deg = 0.0;
     bool finite = true;                     ///< no NaN or infinity appeared in the state
     double avoidance_time_min = 0.0;        ///< time with the avoidance mode active
+    /// Set when the watchdog found the ship circling (turning a full circle without getting
+    /// anywhere along the track); the run still goes on to its end, so the trajectory shows it.
+    std::optional<CirclingReport> circling;
     std::vector<ObstacleSummary> obstacles;
 };
 
