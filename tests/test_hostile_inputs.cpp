@@ -31,6 +31,22 @@
 #include "fuzzy/io/json_loader.hpp"
 #include "fuzzy/rule.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+#define FUZZY_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FUZZY_TEST_ASAN 1
+#endif
+#endif
+
+// The large inputs: 100 MB, but 25 MB under AddressSanitizer, whose shadow memory and quarantine
+// would take a few GB for several such tests running in parallel on a CI machine.
+#ifdef FUZZY_TEST_ASAN
+constexpr std::size_t kLargeBytes = 25'000'000;
+#else
+constexpr std::size_t kLargeBytes = 100'000'000;
+#endif
+
 namespace {
 
 const std::filesystem::path kHostileDir = std::filesystem::path(FUZZY_TESTS_DIR) / "hostile";
@@ -253,13 +269,6 @@ TEST_CASE("every hostile FLD table gives its documented outcome", "[hostile][cli
 #endif
 }
 
-#if defined(__SANITIZE_ADDRESS__)
-#define FUZZY_TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define FUZZY_TEST_ASAN 1
-#endif
-#endif
 
 namespace {
 
@@ -337,7 +346,7 @@ TEST_CASE("more rules than the limit are refused before any is parsed", "[hostil
 }
 
 TEST_CASE("a 100 MB rule file on disk loads, or fails, in bounded time and memory", "[hostile][io][large]") {
-    constexpr std::size_t kBytes = 100'000'000;
+    constexpr std::size_t kBytes = kLargeBytes;
     const std::filesystem::path dir =
         std::filesystem::temp_directory_path() / ("fuzzy_hostile_100mb_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
@@ -376,8 +385,8 @@ TEST_CASE("a 100 MB rule file on disk loads, or fails, in bounded time and memor
 TEST_CASE("a 100 MB FLD table fails at its last line, with no output", "[hostile][io][large]") {
     const fuzzy::Engine engine = fuzzy::load_engine(std::string(FUZZY_RULES_DIR) + "/track_keeping.json");
     std::string text = "d\n";
-    text.reserve(100'000'010);
-    while (text.size() < 100'000'000) text += "0.5\n";
+    text.reserve(kLargeBytes + 10);
+    while (text.size() < kLargeBytes) text += "0.5\n";
     const std::size_t rows = (text.size() - 2) / 4;  // the header is 2 bytes, each row 4
     text += "abc\n";
     const auto start = std::chrono::steady_clock::now();

@@ -24,10 +24,18 @@ foreach(library IN ITEMS fuzzy marine)
   endif()
 endforeach()
 
-set(FUZZY_FUZZ_TARGETS fuzz_json_loader fuzz_rule_parser fuzz_evaluate)
-if(TARGET fuzzy::marine)
-  list(APPEND FUZZY_FUZZ_TARGETS fuzz_scenario_loader)
-endif()
+# One target per tests/fuzz/fuzz_<name>.cpp: a reader added later (FIS, FCL, ...) needs only its
+# file, a seed folder tests/fuzz/corpus/fuzz_<name>/ and optionally fuzz_<name>.dict;
+# scripts/fuzz.sh finds it the same way and shares the time budget among all of them.
+file(GLOB FUZZY_FUZZ_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp")
+set(FUZZY_FUZZ_TARGETS)
+foreach(source IN LISTS FUZZY_FUZZ_SOURCES)
+  get_filename_component(name "${source}" NAME_WE)
+  if(name STREQUAL "fuzz_scenario_loader" AND NOT TARGET fuzzy::marine)
+    continue()
+  endif()
+  list(APPEND FUZZY_FUZZ_TARGETS ${name})
+endforeach()
 foreach(name IN LISTS FUZZY_FUZZ_TARGETS)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE fuzzy::fuzzy)
