@@ -1,7 +1,8 @@
 // Fuzz target: arbitrary bytes as an FLL file (fuzzy::load_fll_from_string, what `fuzzy eval
 // x.fll` and `fuzzy convert` read). A fuzzy::Error is the expected outcome for bad input; any
 // other exception, a crash, a sanitizer report, a leak or a hang is a bug. An engine that
-// loads must evaluate, and what the FLL writer makes of it must load again.
+// loads must evaluate, and what the FLL and JSON writers make of it must load again (an engine
+// read from FLL with non-UTF-8 text once made the JSON writer throw).
 
 #include <cstddef>
 #include <cstdint>
@@ -14,6 +15,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/io/fll_reader.hpp"
 #include "fuzzy/io/fll_writer.hpp"
+#include "fuzzy/io/json_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -24,6 +26,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             inputs.push_back(input.range.min / 2 + input.range.max / 2);
         }
         (void)engine.evaluate(inputs);
+        const std::string json = fuzzy::to_json(engine);
+        try {
+            (void)fuzzy::load_engine_from_string(json, "fuzz-json");
+        } catch (const fuzzy::Error& error) {
+            std::fprintf(stderr, "JSON round trip failed: %s\n--- written:\n%s\n", error.message().c_str(),
+                         json.c_str());
+            std::abort();
+        }
         std::string written;
         try {
             written = fuzzy::to_fll(engine);
