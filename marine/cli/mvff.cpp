@@ -5,18 +5,23 @@
 // are mapped here too, except --help which exits 0).
 
 #include <cstdio>
+#include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <iostream>
 #include <string>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 
 #include "fuzzy/error.hpp"
+#include "fuzzy/io/json_loader.hpp"
 #include "marine/output.hpp"
 #include "marine/paper.hpp"
 #include "marine/scenario.hpp"
 #include "marine/simulator.hpp"
+#include "marine/sweep.hpp"
 
 namespace {
 
@@ -49,6 +54,47 @@ int paper_command(const std::filesystem::path& out, const std::filesystem::path&
     return 0;
 }
 
+struct SweepArguments {
+    std::size_t scenarios = 1000;
+    std::uint64_t seed = 1;
+    unsigned threads = 0;
+    double duration_min = 60.0;
+    double track_nm = 13.0;
+    std::filesystem::path out, summary, track_keeping = "track_keeping.json",
+                                   collision_avoidance = "collision_avoidance.json";
+};
+
+int sweep_command(const SweepArguments& args) {
+    marine::SweepOptions options;
+    options.scenarios = args.scenarios;
+    options.seed = args.seed;
+    options.threads = args.threads;
+    options.encounter.duration_min = args.duration_min;
+    options.encounter.track_length_nm = args.track_nm;
+    options.encounter.track_keeping_rules = marine::resolve_rule_file(args.track_keeping, {});
+    options.encounter.collision_avoidance_rules =
+        marine::resolve_rule_file(args.collision_avoidance, {});
+    const marine::RuleEngines engines{fuzzy::load_engine(options.encounter.track_keeping_rules),
+                                      fuzzy::load_engine(options.encounter.collision_avoidance_rules)};
+    // Progress only for a person watching: never into a pipe or a log file.
+    if (isatty(STDERR_FILENO) != 0) {
+        const std::size_t total = options.scenarios;
+        options.progress = [total](std::size_t done) {
+            std::fprintf(stderr, "\rmvff sweep: %zu / %zu scenarios (%.0f %%)", done, total,
+                         total == 0 ? 100.0 : 100.0 * static_cast<double>(done) / static_cast<double>(total));
+            if (done == total) std::fputc('\n', stderr);
+            std::fflush(stderr);
+        };
+    }
+    const marine::SweepResult result = marine::run_sweep(options, engines);
+    if (!args.out.empty()) marine::write_text_file(args.out, marine::sweep_rows_csv(result.rows));
+    if (!args.summary.empty()) marine::write_text_file(args.summary, marine::sweep_summary_json(result));
+    std::cout << marine::sweep_summary_text(result);
+    if (!args.out.empty()) std::cout << "wrote " << args.out.string() << "\n";
+    if (!args.summary.empty()) std::cout << "wrote " << args.summary.string() << "\n";
+    return 0;
+}
+
 }  // namespace
 
 // Only setup can throw outside the command's try (CLI11 definition errors, bad_alloc); ending
@@ -71,6 +117,25 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     paper->add_option("--scenarios", paper_scenarios, "Folder with the paper's scenario files");
     paper->add_flag("--no-paper-base", no_compare, "Skip the runs with the paper-faithful base");
 
+    SweepArguments sweep_args;
+    CLI::App* sweep = app.add_subcommand(
+        "sweep", "Run N seeded random encounters on all cores and report collision and closest-pass figures");
+    sweep->add_option("--scenarios,-n", sweep_args.scenarios, "How many encounters (default 1000)")
+        ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}));
+    sweep->add_option("--seed", sweep_args.seed, "Seed of the encounter generator (default 1)");
+    sweep->add_option("--threads,-j", sweep_args.threads, "Worker threads (default: all cores)")
+        ->check(CLI::Range(0U, 1024U));
+    sweep->add_option("--duration", sweep_args.duration_min, "Simulated minutes per encounter (default 60)")
+        ->check(CLI::Range(0.1, 100000.0));
+    sweep->add_option("--track-length", sweep_args.track_nm, "Length of the own track in nm (default 13)")
+        ->check(CLI::Range(1.0, 10000.0));
+    sweep->add_option("--out,-o", sweep_args.out, "Write one CSV row per encounter to this file");
+    sweep->add_option("--summary", sweep_args.summary, "Write the aggregate as JSON to this file");
+    sweep->add_option("--track-keeping-rules", sweep_args.track_keeping,
+                      "Track-keeping rule file (default track_keeping.json)");
+    sweep->add_option("--collision-avoidance-rules", sweep_args.collision_avoidance,
+                      "Collision-avoidance rule file (default collision_avoidance.json)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -81,6 +146,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     try {
         if (*sim) return simulate_command(scenario_file, sim_out);
         if (*paper) return paper_command(paper_out, paper_scenarios, !no_compare);
+        if (*sweep) return sweep_command(sweep_args);
     } catch (const fuzzy::Error& e) {
         std::cerr << "mvff: error: " << e.what() << "\n";
         return 2;

@@ -10,6 +10,7 @@
 #include "marine/output.hpp"
 #include "marine/paper.hpp"
 #include "marine/simulator.hpp"
+#include "marine/sweep.hpp"
 
 using namespace marine;
 
@@ -122,41 +123,17 @@ TEST_CASE("summary.json carries the required fields", "[marine][output]") {
 // manoeuvred). The shares are recorded in docs/marine.md.
 TEST_CASE("random encounters", "[marine][random]") {
     std::mt19937 rng(20240611);
-    std::uniform_real_distribution<double> uni(0.0, 1.0);
     const int runs = 240;
-    Scenario base;
-    base.name = "random";
-    base.start_nm = {0, 0};
-    base.heading_deg = 0.0;
-    base.speed_nm_per_min = 0.275;
-    base.waypoints = {{0, 0}, {18, 0}};
-    base.duration_min = 150.0;
-    base.dt_min = 0.02;
-    base.outer_every = 5;  // outer loop still every 0.1 min
-    base.track_keeping_rules = MARINE_TEST_RULES_DIR "/track_keeping.json";
-    base.collision_avoidance_rules = MARINE_TEST_RULES_DIR "/collision_avoidance.json";
+    EncounterSettings settings;  // 18 nm track, 150 min, dt 0.02, navigator every 0.1 min
+    settings.track_keeping_rules = MARINE_TEST_RULES_DIR "/track_keeping.json";
+    settings.collision_avoidance_rules = MARINE_TEST_RULES_DIR "/collision_avoidance.json";
+    const Scenario base = encounter_base(settings);
     const RuleEngines engines{fuzzy::load_engine(base.track_keeping_rules),
                               fuzzy::load_engine(base.collision_avoidance_rules)};
     int no_collision = 0, all_clear = 0, reached = 0;
     double worst = 1e9;
     for (int i = 0; i < runs; ++i) {
-        Scenario sc = base;
-        const int n = 1 + static_cast<int>(uni(rng) * 3.0);
-        for (int k = 0; k < n; ++k) {
-            const double t_meet = 10.0 + 30.0 * uni(rng);
-            const Eigen::Vector2d own_at_meet(0.275 * t_meet, 0.0);
-            const double miss = sc.safety_radius_nm * std::sqrt(uni(rng));
-            const double miss_dir = 2.0 * pi * uni(rng);
-            const bool is_static = uni(rng) < 0.25;
-            const double speed = is_static ? 0.0 : 0.05 + 0.3 * uni(rng);
-            const double course = 2.0 * pi * uni(rng);
-            const Eigen::Vector2d v(speed * std::cos(course), speed * std::sin(course));
-            const Eigen::Vector2d meet = own_at_meet + miss * Eigen::Vector2d(std::cos(miss_dir), std::sin(miss_dir));
-            ObstacleSpec o{"O" + std::to_string(k + 1), meet - t_meet * v, v};
-            // Keep the set-up fair: no obstacle starts within 1.5 nm of the own ship.
-            if (o.position_nm.norm() < 1.5) { --k; continue; }
-            sc.obstacles.push_back(o);
-        }
+        const Scenario sc = random_encounter(base, rng);
         const SimulationResult r = simulate(sc, engines);
         INFO("encounter " << i);
         REQUIRE(r.summary.finite);

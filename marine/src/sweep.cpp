@@ -1,0 +1,247 @@
+#include "marine/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <iomanip>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "marine/angles.hpp"
+
+namespace marine {
+
+Scenario encounter_base(const EncounterSettings& settings) {
+    Scenario base;
+    base.name = "random";
+    base.start_nm = {0, 0};
+    base.heading_deg = 0.0;
+    base.speed_nm_per_min = 0.275;
+    base.waypoints = {{0, 0}, {settings.track_length_nm, 0}};
+    base.duration_min = settings.duration_min;
+    base.dt_min = settings.dt_min;
+    base.outer_every = settings.outer_every;
+    base.track_keeping_rules = settings.track_keeping_rules;
+    base.collision_avoidance_rules = settings.collision_avoidance_rules;
+    return base;
+}
+
+Scenario random_encounter(const Scenario& base, std::mt19937& rng) {
+    std::uniform_real_distribution<double> uni(0.0, 1.0);
+    Scenario sc = base;
+    const int n = 1 + static_cast<int>(uni(rng) * 3.0);
+    for (int k = 0; k < n;) {
+        const double t_meet = 10.0 + 30.0 * uni(rng);
+        const Eigen::Vector2d own_at_meet(base.speed_nm_per_min * t_meet, 0.0);
+        const double miss = sc.safety_radius_nm * std::sqrt(uni(rng));
+        const double miss_dir = 2.0 * pi * uni(rng);
+        const bool is_static = uni(rng) < 0.25;
+        const double speed = is_static ? 0.0 : 0.05 + 0.3 * uni(rng);
+        const double course = 2.0 * pi * uni(rng);
+        const Eigen::Vector2d v(speed * std::cos(course), speed * std::sin(course));
+        const Eigen::Vector2d meet =
+            own_at_meet + miss * Eigen::Vector2d(std::cos(miss_dir), std::sin(miss_dir));
+        ObstacleSpec o{"O" + std::to_string(k + 1), meet - t_meet * v, v};
+        // Keep the set-up fair: redraw an obstacle that would start within 1.5 nm.
+        if (o.position_nm.norm() < 1.5) continue;
+        sc.obstacles.push_back(o);
+        ++k;
+    }
+    return sc;
+}
+
+Scenario sweep_scenario(const SweepOptions& options, std::size_t index) {
+    const auto lo = [](std::uint64_t v) { return static_cast<std::uint32_t>(v & 0xffffffffU); };
+    const auto hi = [](std::uint64_t v) { return static_cast<std::uint32_t>(v >> 32U); };
+    const auto i = static_cast<std::uint64_t>(index);
+    std::seed_seq seq{lo(options.seed), hi(options.seed), lo(i), hi(i)};
+    std::mt19937 rng(seq);
+    Scenario sc = random_encounter(encounter_base(options.encounter), rng);
+    sc.name = "sweep-" + std::to_string(index);
+    return sc;
+}
+
+SweepRow sweep_row(std::size_t index, const SimulationResult& result) {
+    const Summary& s = result.summary;
+    SweepRow row;
+    row.index = index;
+    row.obstacles = result.scenario.obstacles.size();
+    row.min_distance_nm = s.min_distance_nm.value_or(std::numeric_limits<double>::infinity());
+    row.collision = s.collision;
+    row.clear_of_safety_radius = s.clear_of_safety_radius;
+    row.reached_goal = s.reached_goal;
+    row.time_min = s.time_min;
+    row.path_length_nm = s.path_length_nm;
+    row.max_cross_track_nm = s.max_cross_track_nm;
+    row.avoidance_time_min = s.avoidance_time_min;
+    row.heading_span_deg = s.heading_span_deg;
+    row.finite = s.finite;
+    return row;
+}
+
+namespace {
+
+// Nearest-rank percentile of sorted values.
+double percentile(const std::vector<double>& sorted, double percent) {
+    if (sorted.empty()) return std::numeric_limits<double>::quiet_NaN();
+    const double rank = std::ceil(percent / 100.0 * static_cast<double>(sorted.size()));
+    const auto i = static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(sorted.size())));
+    return sorted[i - 1];
+}
+
+}  // namespace
+
+SweepAggregate aggregate_sweep(const std::vector<SweepRow>& rows) {
+    SweepAggregate a;
+    a.scenarios = rows.size();
+    a.min_distance_histogram.assign(11, 0);
+    if (rows.empty()) return a;
+    std::vector<double> distances;
+    distances.reserve(rows.size());
+    std::size_t collisions = 0, clear = 0, goal = 0;
+    double time_sum = 0.0;
+    for (const SweepRow& r : rows) {
+        collisions += r.collision ? 1 : 0;
+        clear += r.clear_of_safety_radius ? 1 : 0;
+        goal += r.reached_goal ? 1 : 0;
+        a.not_finite += r.finite ? 0 : 1;
+        a.full_circles += r.heading_span_deg >= 360.0 ? 1 : 0;
+        time_sum += r.time_min;
+        a.max_time_min = std::max(a.max_time_min, r.time_min);
+        distances.push_back(r.min_distance_nm);
+        const double bin = std::floor(r.min_distance_nm / 0.1);
+        a.min_distance_histogram[static_cast<std::size_t>(std::clamp(bin, 0.0, 10.0))] += 1;
+    }
+    const auto n = static_cast<double>(rows.size());
+    a.collision_share = static_cast<double>(collisions) / n;
+    a.clear_share = static_cast<double>(clear) / n;
+    a.goal_share = static_cast<double>(goal) / n;
+    a.mean_time_min = time_sum / n;
+    a.simulated_hours = time_sum / 60.0;
+    std::sort(distances.begin(), distances.end());
+    a.min_distance_percentiles.emplace_back(0.0, distances.front());
+    for (double p : {1.0, 5.0, 10.0, 25.0, 50.0, 75.0, 90.0}) {
+        a.min_distance_percentiles.emplace_back(p, percentile(distances, p));
+    }
+    a.min_distance_percentiles.emplace_back(100.0, distances.back());
+    return a;
+}
+
+SweepResult run_sweep(const SweepOptions& options, const RuleEngines& engines) {
+    SweepResult result;
+    result.rows.resize(options.scenarios);
+    unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
+    threads = std::max(1U, threads);
+    if (options.scenarios < threads) threads = static_cast<unsigned>(std::max<std::size_t>(1, options.scenarios));
+    result.threads = threads;
+
+    std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> done{0};
+    std::atomic<bool> failed{false};
+    std::exception_ptr error;
+    std::mutex error_mutex;
+    // Each worker takes the next unclaimed index, so the rows land in scenario order whatever
+    // the interleaving; the engines are immutable and shared.
+    auto work = [&] {
+        try {
+            for (std::size_t i = next++; i < options.scenarios && !failed; i = next++) {
+                const SimulationResult r = simulate(sweep_scenario(options, i), engines);
+                result.rows[i] = sweep_row(i, r);
+                ++done;
+            }
+        } catch (...) {
+            const std::lock_guard<std::mutex> lock(error_mutex);
+            if (!error) error = std::current_exception();
+            failed = true;
+        }
+    };
+
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::thread> pool;
+    pool.reserve(threads);
+    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+    if (options.progress) {
+        const auto interval = std::chrono::duration<double>(options.progress_interval_s);
+        while (done.load() < options.scenarios && !failed.load()) {
+            std::this_thread::sleep_for(interval);
+            options.progress(done.load());
+        }
+    }
+    for (std::thread& t : pool) t.join();
+    result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (error) std::rethrow_exception(error);
+    if (options.progress) options.progress(done.load());
+    result.aggregate = aggregate_sweep(result.rows);
+    return result;
+}
+
+std::string sweep_rows_csv(const std::vector<SweepRow>& rows) {
+    std::ostringstream out;
+    out << std::setprecision(10);
+    out << "index,obstacles,min_distance_nm,collision,clear_of_safety_radius,reached_goal,time_min,"
+           "path_length_nm,max_cross_track_nm,avoidance_time_min,heading_span_deg,finite\n";
+    for (const SweepRow& r : rows) {
+        out << r.index << ',' << r.obstacles << ',' << r.min_distance_nm << ',' << r.collision << ','
+            << r.clear_of_safety_radius << ',' << r.reached_goal << ',' << r.time_min << ','
+            << r.path_length_nm << ',' << r.max_cross_track_nm << ',' << r.avoidance_time_min << ','
+            << r.heading_span_deg << ',' << r.finite << '\n';
+    }
+    return out.str();
+}
+
+std::string sweep_summary_json(const SweepResult& result) {
+    const SweepAggregate& a = result.aggregate;
+    nlohmann::json j;
+    j["scenarios"] = a.scenarios;
+    j["collision_share"] = a.collision_share;
+    j["clear_of_safety_radius_share"] = a.clear_share;
+    j["reached_goal_share"] = a.goal_share;
+    j["not_finite"] = a.not_finite;
+    j["full_circles"] = a.full_circles;
+    nlohmann::json percentiles = nlohmann::json::object();
+    for (const auto& [p, v] : a.min_distance_percentiles) {
+        std::ostringstream key;
+        key << 'p' << p;
+        percentiles[key.str()] = v;
+    }
+    j["min_distance_nm_percentiles"] = percentiles;
+    j["min_distance_nm_histogram"] = {{"bin_width_nm", 0.1}, {"counts", a.min_distance_histogram}};
+    j["mean_time_min"] = a.mean_time_min;
+    j["max_time_min"] = a.max_time_min;
+    j["simulated_hours"] = a.simulated_hours;
+    j["threads"] = result.threads;
+    j["wall_seconds"] = result.wall_seconds;
+    j["scenarios_per_second"] = result.scenarios_per_second();
+    return j.dump(2) + "\n";
+}
+
+std::string sweep_summary_text(const SweepResult& result) {
+    const SweepAggregate& a = result.aggregate;
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(1);
+    out << "scenarios: " << a.scenarios << " (" << a.simulated_hours << " simulated hours, mean "
+        << a.mean_time_min << " min per run)\n";
+    out << "collisions: " << 100.0 * a.collision_share << " %; all passes >= safety radius: "
+        << 100.0 * a.clear_share << " %; goal reached: " << 100.0 * a.goal_share << " %\n";
+    if (a.not_finite != 0 || a.full_circles != 0) {
+        out << "not finite: " << a.not_finite << "; full circles: " << a.full_circles << "\n";
+    }
+    out << std::setprecision(3) << "closest pass (nm):";
+    for (const auto& [p, v] : a.min_distance_percentiles) {
+        out << (p == 0.0 ? " min " : p == 100.0 ? ", max " : ", p" + std::to_string(static_cast<int>(p)) + " ")
+            << v;
+    }
+    out << "\nclosest pass histogram (0.1 nm bins from 0, last >= 1 nm):";
+    for (std::size_t c : a.min_distance_histogram) out << ' ' << c;
+    out << "\n" << std::setprecision(2) << "time: " << result.wall_seconds << " s on " << result.threads
+        << " threads, " << std::setprecision(0) << result.scenarios_per_second() << " scenarios/s\n";
+    return out.str();
+}
+
+}  // namespace marine
