@@ -37,3 +37,11 @@ else()
   message(STATUS "bench: fuzzylite not found (no pkg-config file, header or library); "
                  "building the benchmarks of our engine only")
 endif()
+
+# mvff sweep throughput (issue 5, part 4): needs the marine layer.
+if(TARGET fuzzy::marine)
+  add_executable(bench_sweep bench_sweep.cpp)
+  target_link_libraries(bench_sweep PRIVATE fuzzy::marine benchmark::benchmark)
+  target_compile_definitions(bench_sweep PRIVATE FUZZY_BENCH_RULES_DIR="${FUZZY_SOURCE_RULES_DIR}")
+  fuzzy_set_warnings(bench_sweep)
+endif()

@@ -261,6 +261,47 @@ std::span<const ActivatedTerm> Evaluation::activated(std::size_t o) const noexce
     return {segment, workspace.activated_counts_[o]};
 }
 
+double Evaluation::sampled_centroid(const Plan::Output& output,
+                                    std::span<const ActivatedTerm> terms) const noexcept {
+    // Centroid::defuzzify's sampling loop over Minimum implication and Maximum aggregation,
+    // with each term's membership read from the plan's table: the same values summed in the
+    // same order, so the result is bitwise the plain loop's.
+    constexpr std::size_t kMaxActive = 64;
+    if (terms.size() > kMaxActive) {
+        return output.defuzzifier->defuzzify(FuzzyOutput{terms, output.aggregation},
+                                             output.range.min, output.range.max);
+    }
+    std::array<const double*, kMaxActive> rows{};
+    std::array<double, kMaxActive> degrees{};
+    const auto n = static_cast<std::size_t>(output.sample_count);
+    std::size_t count = 0;
+    for (std::size_t t = output.term_begin; t < output.term_end; ++t) {
+        const double degree = workspace.term_degrees_[t];
+        if (degree > 0.0) {
+            rows[count] = plan.sample_table.data() + output.sample_begin + (t - output.term_begin) * n;
+            degrees[count] = degree;
+            ++count;
+        }
+    }
+    const double minimum = output.range.min;
+    const double dx = (output.range.max - minimum) / output.sample_count;
+    double area = 0.0;
+    double moment = 0.0;
+    // The two sums form a dependency chain of floating-point adds, which bounds this loop
+    // (about 2 ns per sample); reordering them would change the result in the last bits.
+    for (int i = 0; i < output.sample_count; ++i) {
+        const double x = minimum + (i + 0.5) * dx;
+        double y = 0.0;
+        for (std::size_t k = 0; k < count; ++k) {
+            y = std::max(y, std::min(degrees[k], rows[k][static_cast<std::size_t>(i)]));
+        }
+        area += y;
+        moment += y * x;
+    }
+    if (!(area > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+    return moment / area;
+}
+
 double Evaluation::defuzzify(std::size_t o) const noexcept {
     const Plan::Output& output = plan.outputs[o];
     double value = std::numeric_limits<double>::quiet_NaN();
@@ -268,7 +309,9 @@ double Evaluation::defuzzify(std::size_t o) const noexcept {
         value = output.weighted->combine(workspace.weighted_sums_[o], workspace.weight_sums_[o]);
     } else {
         const std::span<const ActivatedTerm> terms = activated(o);
-        if (!terms.empty()) {
+        if (!terms.empty() && output.sample_count > 0) {
+            value = sampled_centroid(output, terms);
+        } else if (!terms.empty()) {
             value = output.defuzzifier->defuzzify(FuzzyOutput{terms, output.aggregation},
                                                   output.range.min, output.range.max);
         }

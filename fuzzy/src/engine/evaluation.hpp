@@ -31,6 +31,10 @@ struct Evaluation {
     void run_grid(const Engine::Plan::Block& block, Conjunction conjunction) const noexcept;
     /// Runs every rule of a block (through the grid when the block has one).
     void run_block(const Engine::Plan::Block& block) const noexcept;
+    /// A sampled Centroid output with a membership table (output.sample_count > 0), given
+    /// its activated terms.
+    [[nodiscard]] double sampled_centroid(const Engine::Plan::Output& output,
+                                          std::span<const ActivatedTerm> terms) const noexcept;
     /// The crisp value of output `o` after all blocks ran.
     [[nodiscard]] double defuzzify(std::size_t o) const noexcept;
     /// The activated terms of a Mamdani output (valid until the next reset).

@@ -1,8 +1,10 @@
 #include "engine/plan.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
+#include "fuzzy/defuzzifier/centroid.hpp"
 #include "fuzzy/term/constant.hpp"
 
 namespace fuzzy {
@@ -10,6 +12,8 @@ namespace {
 
 // Dense grids beyond this many cells fall back to the flat rule loop.
 constexpr std::size_t kMaxGridCells = std::size_t{1} << 22;
+// Sample tables beyond this many values (8 MB) per output are not built.
+constexpr std::size_t kMaxSampleTable = std::size_t{1} << 20;
 
 using Plan = Engine::Plan;
 
@@ -117,6 +121,35 @@ std::optional<Plan::Grid> try_grid(const Plan& plan, const RuleBlock& block, std
     return grid;
 }
 
+// The points are the ones Centroid::defuzzify samples, computed by the same expression.
+void build_sample_table(Plan& plan, Plan::Output& output) {
+    const auto* centroid = dynamic_cast<const Centroid*>(output.defuzzifier);
+    if (centroid == nullptr || centroid->exact() || !output.merge_by_max ||
+        output.implication != TNorm::minimum().function() ||
+        output.aggregation.function() != SNorm::maximum().function()) {
+        return;
+    }
+    const int n = centroid->samples();
+    const std::size_t terms = output.term_end - output.term_begin;
+    if (n <= 0 || terms * static_cast<std::size_t>(n) > kMaxSampleTable) return;
+    const double minimum = output.range.min;
+    const double dx = (output.range.max - minimum) / n;
+    const std::size_t begin = plan.sample_table.size();
+    for (std::size_t t = output.term_begin; t < output.term_end; ++t) {
+        for (int i = 0; i < n; ++i) {
+            const double y = plan.output_terms[t]->membership(minimum + (i + 0.5) * dx);
+            // min/max with NaN depend on the argument order; keep such terms on the plain loop.
+            if (std::isnan(y)) {
+                plan.sample_table.resize(begin);
+                return;
+            }
+            plan.sample_table.push_back(y);
+        }
+    }
+    output.sample_begin = begin;
+    output.sample_count = n;
+}
+
 }  // namespace
 
 Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBlock>& blocks) {
@@ -197,6 +230,7 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
     }
     for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
         Plan::Output& output = plan.outputs[o];
+        build_sample_table(plan, output);
         output.activated_begin = plan.activated_capacity;
         // A merged output holds at most one activated term per term.
         plan.activated_capacity += output.merge_by_max ? output.term_end - output.term_begin

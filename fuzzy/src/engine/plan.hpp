@@ -30,6 +30,12 @@ struct Engine::Plan {
         bool merge_by_max = false;
         Norm::Function implication = nullptr;  // when merge_by_max
         std::size_t activated_begin = 0;       // segment of Workspace::activated_
+        // A sampled Centroid over Minimum implication and Maximum aggregation: every term's
+        // membership at the N sample points, computed once by the term itself, so the
+        // per-evaluation loop reads a table instead of calling the term N times (bitwise the
+        // same sums). sample_count 0: no table.
+        std::size_t sample_begin = 0;  // into sample_table, term-major
+        int sample_count = 0;
     };
     enum class Op : std::uint8_t { load, conjunction, disjunction };
     struct Instruction {
@@ -87,6 +93,7 @@ struct Engine::Plan {
     std::vector<Consequent> consequents;
     std::vector<CompiledRule> rules;
     std::vector<Block> blocks;
+    std::vector<double> sample_table;
     std::size_t max_stack = 1;
     std::size_t activated_capacity = 0;
     std::size_t max_terms_per_input = 1;
