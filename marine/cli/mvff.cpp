@@ -37,8 +37,8 @@ int simulate_command(const std::filesystem::path& scenario_file, const std::file
     }
     std::cout << (s.reached_goal ? "reached the goal" : "did not reach the goal") << " at t = "
               << s.time_min << " min; wrote " << (out / "trajectory.csv").string() << ", "
-              << (out / "summary.json").string() << ", " << (out / "trajectory.svg").string()
-              << "\n";
+              << (out / "summary.json").string() << ", " << (out / "trajectory.svg").string() << ", "
+              << (out / "headings.svg").string() << "\n";
     return 0;
 }
 
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     std::filesystem::path scenario_file, sim_out;
     CLI::App* sim = app.add_subcommand("simulate", "Simulate one scenario file");
     sim->add_option("scenario", scenario_file, "Scenario JSON file")->required();
-    sim->add_option("--out,-o", sim_out, "Output folder (trajectory.csv, summary.json, trajectory.svg)")
+    sim->add_option("--out,-o", sim_out, "Output folder (trajectory.csv, summary.json, trajectory.svg, headings.svg)")
         ->required();
 
     std::filesystem::path paper_out, paper_scenarios;

@@ -99,6 +99,7 @@ void write_run(const SimulationResult& result, const std::filesystem::path& dir)
     write_text_file(dir / "trajectory.csv", trajectory_csv(result));
     write_text_file(dir / "summary.json", summary_json(result));
     write_text_file(dir / "trajectory.svg", render_svg(std::span(&result, 1)));
+    write_text_file(dir / "headings.svg", render_time_series_svg(result));
 }
 
 }  // namespace marine

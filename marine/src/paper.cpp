@@ -113,7 +113,7 @@ void write_paper(const PaperReport& report, const std::filesystem::path& dir) {
     html << "<h2>Results</h2>\n<table><tr><th>run</th><th>S</th><th>rule base</th><th>min distance "
             "(nm)</th><th>collision</th><th>&ge; safety radius</th><th>reached goal</th><th>time "
             "(min)</th><th>max |d| (nm)</th><th>final |d| (nm)</th><th>rejoin along track (nm)</th>"
-            "</tr>\n";
+            "<th>over time</th></tr>\n";
     auto html_row = [&](const SimulationResult& r, const std::string& link) {
         const Summary& s = r.summary;
         html << "<tr><td><a href=\"" << link << "/trajectory.svg\">" << r.scenario.name
@@ -123,7 +123,8 @@ void write_paper(const PaperReport& report, const std::filesystem::path& dir) {
              << (s.min_distance_nm ? yes(s.clear_of_safety_radius) : "-") << "</td><td>"
              << yes(s.reached_goal) << "</td><td>" << num(s.time_min, 1) << "</td><td>"
              << num(s.max_cross_track_nm) << "</td><td>" << num(s.final_cross_track_nm)
-             << "</td><td>" << num(s.rejoin_along_track_nm) << "</td></tr>\n";
+             << "</td><td>" << num(s.rejoin_along_track_nm) << "</td><td><a href=\"" << link
+             << "/headings.svg\">headings</a></td></tr>\n";
     };
 
     for (const auto& r : report.family_a) {
@@ -155,7 +156,9 @@ void write_paper(const PaperReport& report, const std::filesystem::path& dir) {
     html << "<h2>Simulations B and C</h2>\n";
     for (const auto& c : report.cases) {
         html << "<h3>" << c.result.scenario.name << "</h3>\n<img src=\"" << c.result.scenario.name
-             << "/trajectory.svg\" alt=\"" << c.result.scenario.name << "\">\n";
+             << "/trajectory.svg\" alt=\"" << c.result.scenario.name << "\">\n<img src=\""
+             << c.result.scenario.name << "/headings.svg\" alt=\"" << c.result.scenario.name
+             << ": psi_tk, psi_ca, psi_d and rudder over time\">\n";
         if (c.paper_base) {
             html << "<p>Same case with the paper-faithful rule base:</p>\n<img src=\""
                  << c.paper_base->scenario.name << "/trajectory.svg\" alt=\""

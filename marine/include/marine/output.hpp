@@ -14,7 +14,8 @@ namespace marine {
 /// The summary as pretty-printed JSON (fields documented in docs/marine.md).
 [[nodiscard]] std::string summary_json(const SimulationResult& result);
 
-/// Writes trajectory.csv, summary.json and trajectory.svg into `dir` (created if needed).
+/// Writes trajectory.csv, summary.json, trajectory.svg and headings.svg (psi_tk, psi_ca,
+/// psi_d and the rudder over time) into `dir` (created if needed).
 /// Throws std::runtime_error if a file cannot be written.
 void write_run(const SimulationResult& result, const std::filesystem::path& dir);
 

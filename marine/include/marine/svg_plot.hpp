@@ -25,4 +25,10 @@ struct PlotOptions {
 [[nodiscard]] std::string render_svg(std::span<const SimulationResult> runs,
                                      const PlotOptions& options = {});
 
+/// An SVG picture of one run over time: above, the track-keeping heading psi_tk, the
+/// collision-avoidance offset psi_ca and the desired heading psi_d (deg); below, the rudder
+/// angle (deg). Shaded where the avoidance mode is active. Each series is a polyline with
+/// class "series" and its name (psi_tk, psi_ca, psi_d, rudder).
+[[nodiscard]] std::string render_time_series_svg(const SimulationResult& run);
+
 }  // namespace marine
