@@ -30,7 +30,6 @@ void BM_Sweep(benchmark::State& state) {
     state.counters["scenarios_per_s"] = benchmark::Counter(
         static_cast<double>(options.scenarios) * static_cast<double>(state.iterations()),
         benchmark::Counter::kIsRate);
-    state.counters["collision_share"] = collision_share;
 }
 
 // 200 encounters a run on one thread and on every core; the rate scales to 10,000 directly

@@ -25,3 +25,26 @@ if(TARGET fuzzy_cli)
 endif()
 fuzzy_set_warnings(fuzzy_plot_tests)
 catch_discover_tests(fuzzy_plot_tests)
+
+# One term plot and one rule viewer, rasterised by librsvg and compared with committed PNGs
+# (tests/plot/reference/README.md says how to regenerate them); a third run moves a term and
+# must be caught. Needs rsvg-convert (Debian librsvg2-bin) and python3.
+find_package(Python3 COMPONENTS Interpreter)
+if(TARGET fuzzy_cli AND FUZZY_RSVG_CONVERT_EXECUTABLE AND Python3_Interpreter_FOUND)
+  foreach(case IN ITEMS term explain moved)
+    add_test(NAME fuzzy_plot_png_${case}
+      COMMAND ${CMAKE_COMMAND}
+        -DCASE=${case}
+        -DFUZZY_CLI=$<TARGET_FILE:fuzzy_cli>
+        -DRSVG_CONVERT=${FUZZY_RSVG_CONVERT_EXECUTABLE}
+        -DPYTHON=${Python3_EXECUTABLE}
+        -DCOMPARE=${CMAKE_CURRENT_SOURCE_DIR}/png_compare.py
+        -DRULES_DIR=${FUZZY_SOURCE_RULES_DIR}
+        -DREFERENCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/reference
+        -DWORK_DIR=${FUZZY_PLOT_TEST_TMP_DIR}/png
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/run_png_test.cmake)
+    set_tests_properties(fuzzy_plot_png_${case} PROPERTIES LABELS "plot" TIMEOUT 300)
+  endforeach()
+else()
+  message(STATUS "fuzzy tests: rsvg-convert or python3 missing, skipping the PNG comparison")
+endif()
