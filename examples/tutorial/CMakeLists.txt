@@ -1,4 +1,3 @@
-# The tutorial's program, built against an installed fuzzy (see docs/tutorial.md).
 cmake_minimum_required(VERSION 3.20)
 project(heater_tutorial CXX)
 

@@ -15,6 +15,18 @@ struct Step {
     std::string expected;  ///< the lines printed under it, each ending in '\n'
 };
 
+// The body of the first ```<language> block that follows the line containing `anchor`.
+std::string fenced_block_after(const std::string& markdown, const std::string& anchor, const std::string& language) {
+    const std::size_t at = markdown.find(anchor);
+    if (at == std::string::npos) return "<anchor not found: " + anchor + ">";
+    const std::string fence = "```" + language + "\n";
+    const std::size_t begin = markdown.find(fence, at);
+    if (begin == std::string::npos) return "<no ```" + language + " block after: " + anchor + ">";
+    const std::size_t body = begin + fence.size();
+    const std::size_t end = markdown.find("```\n", body);
+    return markdown.substr(body, end == std::string::npos ? std::string::npos : end - body);
+}
+
 // The "$ ..." lines of every ```console block, with the output lines that follow each.
 std::vector<Step> console_steps(const std::string& markdown) {
     std::vector<Step> steps;
@@ -46,7 +58,12 @@ TEST_CASE("every console block of the tutorial prints what the tutorial shows", 
     const fs::path work = fuzzy::test::temp_path("tutorial", "");
     fs::create_directories(work / "build");
     fs::copy_file(fs::path(FUZZY_TUTORIAL_DIR) / "heater.json", work / "heater.json");
-    fs::create_symlink(FUZZY_TUTORIAL_EVALUATE_PATH, work / "build" / "evaluate");
+    // The program built against the installed package (ctest's fixture); when the test binary
+    // is run by hand without it, the same source built in this tree.
+    const fs::path installed = FUZZY_TUTORIAL_INSTALLED_EVALUATE_PATH;
+    if (!fs::exists(installed)) WARN("no installed build at " << installed << "; using the build-tree program");
+    fs::create_symlink(fs::exists(installed) ? installed : fs::path(FUZZY_TUTORIAL_EVALUATE_PATH),
+                       work / "build" / "evaluate");
     const fs::path bin = work / "bin";
     fs::create_directories(bin);
     fs::create_symlink(FUZZY_CLI_PATH, bin / "fuzzy");
@@ -62,4 +79,12 @@ TEST_CASE("every console block of the tutorial prints what the tutorial shows", 
     CHECK(fs::exists(work / "plots" / "index.html"));
     CHECK(fs::exists(work / "explain.svg"));
     fs::remove_all(work);
+}
+
+TEST_CASE("the tutorial shows the example program and its CMakeLists.txt as they are", "[tutorial][docs]") {
+    const std::string markdown = fuzzy::test::read_file(FUZZY_TUTORIAL_MD);
+    CHECK(fenced_block_after(markdown, "## 7. Use it from C++", "cpp") ==
+          fuzzy::test::read_file(std::string(FUZZY_TUTORIAL_DIR) + "/01_evaluate.cpp"));
+    CHECK(fenced_block_after(markdown, "with this `CMakeLists.txt` beside it", "cmake") ==
+          fuzzy::test::read_file(FUZZY_TUTORIAL_CMAKELISTS));
 }
