@@ -166,17 +166,20 @@ SweepResult run_sweep(const SweepOptions& options, const RuleEngines& engines) {
     std::vector<std::thread> pool;
     pool.reserve(threads);
     for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+    // The count last reported, so that the final report is made exactly once.
+    std::size_t reported = options.scenarios + 1;
     if (options.progress) {
         const auto interval = std::chrono::duration<double>(options.progress_interval_s);
         while (done.load() < options.scenarios && !failed.load()) {
             std::this_thread::sleep_for(interval);
-            options.progress(done.load());
+            reported = done.load();
+            options.progress(reported);
         }
     }
     for (std::thread& t : pool) t.join();
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (error) std::rethrow_exception(error);
-    if (options.progress) options.progress(done.load());
+    if (options.progress && reported != done.load()) options.progress(done.load());
     result.aggregate = aggregate_sweep(result.rows);
     return result;
 }

@@ -5,11 +5,13 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "fuzzy/io/json_loader.hpp"
 #include "marine/sweep.hpp"
@@ -177,4 +179,19 @@ TEST_CASE("mvff sweep writes the rows and the summary only where told", "[marine
     for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++files;
     CHECK(files == 4);
     fs::remove_all(dir);
+}
+
+TEST_CASE("sweep progress counts up and reports the total exactly once", "[marine][sweep]") {
+    SweepOptions o = small_sweep();
+    o.scenarios = 6;
+    o.encounter.duration_min = 10.0;
+    o.progress_interval_s = 0.001;
+    std::vector<std::size_t> calls;
+    o.progress = [&calls](std::size_t done) { calls.push_back(done); };
+    const SweepResult r = run_sweep(o, engines_for(o));
+    REQUIRE(!calls.empty());
+    CHECK(calls.back() == 6);
+    CHECK(std::count(calls.begin(), calls.end(), std::size_t{6}) == 1);
+    CHECK(std::is_sorted(calls.begin(), calls.end()));
+    CHECK(r.rows.size() == 6);
 }

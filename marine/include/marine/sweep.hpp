@@ -42,7 +42,7 @@ struct SweepOptions {
     EncounterSettings encounter{13.0, 60.0, 0.02, 5, {}, {}};
     unsigned threads = 0;          ///< 0: std::thread::hardware_concurrency()
     /// Called on the calling thread about every `progress_interval_s` with the number of
-    /// finished scenarios (and once at the end); may be empty.
+    /// finished scenarios, never decreasing, the last call with the total; may be empty.
     std::function<void(std::size_t done)> progress;
     double progress_interval_s = 0.2;
 };
