@@ -45,6 +45,10 @@ struct Evaluation {
     /// The value of output `o` when no rule fired: the previous value (lock-previous) or the
     /// default, bounded by lock-range.
     [[nodiscard]] double fallback(std::size_t o) const noexcept;
+    /// A sampled Centroid output with a membership table (output.sample_count > 0), given
+    /// its activated terms.
+    [[nodiscard]] double sampled_centroid(const Engine::Plan::Output& output,
+                                          std::span<const ActivatedTerm> terms) const noexcept;
     /// The crisp value of output `o` after all blocks ran.
     [[nodiscard]] double defuzzify(std::size_t o) const noexcept;
     /// The activated terms of a Mamdani output (valid until the next reset).

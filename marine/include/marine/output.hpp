@@ -18,7 +18,8 @@ namespace marine {
 /// the ship did not circle; `mvff simulate` prints it as a warning.
 [[nodiscard]] std::string circling_warning(const Summary& summary);
 
-/// Writes trajectory.csv, summary.json and trajectory.svg into `dir` (created if needed).
+/// Writes trajectory.csv, summary.json, trajectory.svg and headings.svg (psi_tk, psi_ca,
+/// psi_d and the rudder over time) into `dir` (created if needed).
 /// Throws std::runtime_error if a file cannot be written.
 void write_run(const SimulationResult& result, const std::filesystem::path& dir);
 
