@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "fuzzy/fuzzy_output.hpp"
@@ -26,9 +27,11 @@ private:
     std::vector<double> weight_sums_;      // one per output (Sugeno)
     std::vector<ActivatedTerm> activated_; // per-output segments (Mamdani)
     std::vector<std::size_t> activated_counts_;
-    // Grid path, per grid variable: the nonzero terms' cell offsets and degrees.
-    std::vector<std::size_t> active_offsets_;
+    // Per input (max_terms_per_input slots each): the nonzero terms' indices and degrees, in
+    // term order, and their count; the grid path visits only these.
+    std::vector<std::uint32_t> active_terms_;
     std::vector<double> active_degrees_;
+    std::vector<std::size_t> active_counts_;
 };
 
 }  // namespace fuzzy

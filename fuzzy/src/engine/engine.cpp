@@ -256,8 +256,9 @@ Workspace Engine::make_workspace() const {
     workspace.weight_sums_.assign(plan.outputs.size(), 0.0);
     workspace.activated_.assign(plan.activated_capacity, ActivatedTerm{});
     workspace.activated_counts_.assign(plan.outputs.size(), 0);
-    workspace.active_offsets_.assign(plan.inputs.size() * plan.max_terms_per_input, 0);
+    workspace.active_terms_.assign(plan.inputs.size() * plan.max_terms_per_input, 0);
     workspace.active_degrees_.assign(plan.inputs.size() * plan.max_terms_per_input, 0.0);
+    workspace.active_counts_.assign(plan.inputs.size(), 0);
     return workspace;
 }
 

@@ -9,9 +9,21 @@ namespace fuzzy {
 
 using Plan = Engine::Plan;
 
-bool Evaluation::fuzzify(std::span<const double> inputs) const noexcept {
-    for (std::size_t i = 0; i < plan.inputs.size(); ++i) {
-        const Plan::Input& input = plan.inputs[i];
+bool Evaluation::fuzzify(std::span<const double> inputs, bool all_memberships) const noexcept {
+    // Everything through local pointers: the stores below are to doubles and indices the
+    // compiler cannot prove apart from the plan's own fields otherwise.
+    const Plan::Input* plan_inputs = plan.inputs.data();
+    const std::size_t input_count = plan.inputs.size();
+    const CompiledFuzzification& compiled = plan.fuzzification;
+    const Term* const* terms = plan.input_terms.data();
+    const std::size_t width = plan.max_terms_per_input;
+    double* stored = workspace.inputs_.data();
+    double* memberships = workspace.memberships_.data();
+    std::uint32_t* active_terms = workspace.active_terms_.data();
+    double* active_degrees = workspace.active_degrees_.data();
+    std::size_t* active_counts = workspace.active_counts_.data();
+    for (std::size_t i = 0; i < input_count; ++i) {
+        const Plan::Input& input = plan_inputs[i];
         double value = inputs[i];
         if (std::isnan(value)) return false;
         if (std::isinf(value)) {
@@ -19,19 +31,50 @@ bool Evaluation::fuzzify(std::span<const double> inputs) const noexcept {
         } else if (input.lock_range) {
             value = std::clamp(value, input.range.min, input.range.max);
         }
-        workspace.inputs_[i] = value;
-        for (std::size_t t = input.term_begin; t < input.term_end; ++t) {
-            workspace.memberships_[t] = plan.input_terms[t]->membership(value);
+        stored[i] = value;
+        std::uint32_t* nonzero_terms = active_terms + i * width;
+        double* nonzero_degrees = active_degrees + i * width;
+        const std::size_t term_count = input.term_end - input.term_begin;
+        double* own = memberships + input.term_begin;
+        std::size_t count = 0;
+        if (compiled.inputs[i].piecewise) {
+            count = compiled.fuzzify(i, value, nonzero_terms, nonzero_degrees);
+            if (all_memberships) {
+                for (std::size_t t = 0; t < term_count; ++t) own[t] = 0.0;
+                for (std::size_t j = 0; j < count; ++j) own[nonzero_terms[j]] = nonzero_degrees[j];
+            }
+        } else {
+            for (std::size_t t = 0; t < term_count; ++t) {
+                const double degree = terms[input.term_begin + t]->membership(value);
+                own[t] = degree;
+                if (degree > 0.0) {
+                    nonzero_terms[count] = static_cast<std::uint32_t>(t);
+                    nonzero_degrees[count] = degree;
+                    ++count;
+                }
+            }
         }
+        active_counts[i] = count;
     }
     return true;
 }
 
 void Evaluation::reset() const noexcept {
-    std::fill(workspace.term_degrees_.begin(), workspace.term_degrees_.end(), 0.0);
-    std::fill(workspace.weighted_sums_.begin(), workspace.weighted_sums_.end(), 0.0);
-    std::fill(workspace.weight_sums_.begin(), workspace.weight_sums_.end(), 0.0);
-    std::fill(workspace.activated_counts_.begin(), workspace.activated_counts_.end(), 0);
+    // Per output rather than four std::fill calls: most engines have one or two outputs, and
+    // a library memset call per buffer costs more than the stores.
+    double* term_degrees = workspace.term_degrees_.data();
+    double* weighted_sums = workspace.weighted_sums_.data();
+    double* weight_sums = workspace.weight_sums_.data();
+    std::size_t* activated_counts = workspace.activated_counts_.data();
+    for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
+        const Plan::Output& output = plan.outputs[o];
+        weighted_sums[o] = 0.0;
+        weight_sums[o] = 0.0;
+        activated_counts[o] = 0;
+        if (output.weighted == nullptr) {
+            for (std::size_t t = output.term_begin; t < output.term_end; ++t) term_degrees[t] = 0.0;
+        }
+    }
 }
 
 double Evaluation::antecedent(const Plan::Block& block, const Plan::CompiledRule& rule) const noexcept {
@@ -106,29 +149,56 @@ struct AnyTNorm {
     double operator()(double a, double b) const noexcept { return function(a, b); }
 };
 
-// Visits the product of the nonzero terms of each grid variable, depth-first, as nested
-// loops that the compiler unrolls for a fixed depth. Every t-norm has 1 as identity, so the
-// degree starts at 1 and each level folds in its term.
-template <std::size_t Depth, class Conjunction, class Leaf>
-inline void nest(const std::size_t* offsets, const double* degrees, const std::size_t* counts,
-                 std::size_t width, std::size_t k, std::size_t cell, double degree,
-                 Conjunction conjunction, Leaf& leaf) noexcept {
-    const std::size_t base = k * width;
-    for (std::size_t j = 0; j < counts[k]; ++j) {
-        const std::size_t next_cell = cell + offsets[base + j];
-        const double next_degree = conjunction(degree, degrees[base + j]);
-        if constexpr (Depth == 1) {
-            leaf(next_cell, next_degree);
-        } else {
-            nest<Depth - 1>(offsets, degrees, counts, width, k + 1, next_cell, next_degree, conjunction, leaf);
+// One grid variable during a visit: its nonzero terms' cell offsets and degrees.
+struct Level {
+    const std::uint32_t* terms;
+    const double* degrees;
+    std::size_t count;
+    std::size_t stride;
+};
+
+// The cells of the first levels, expanded breadth first: every combination of their nonzero
+// terms as (cell, degree), in the order nested loops would visit them. Up to this many
+// combinations fit in the stack buffer; beyond, the odometer visits one cell at a time.
+constexpr std::size_t kExpandedCells = 256;
+
+// Visits the product of the nonzero terms of each grid variable in lexicographic order of
+// the term tuples (the rule order of a table). Every t-norm has 1 as identity, so the degree
+// starts at 1 and each level folds in its term. Returns false when the prefix levels have
+// too many combinations for the buffer.
+template <class Conjunction, class Leaf>
+bool expand_visit(const Level* levels, std::size_t dimensions, Conjunction conjunction, Leaf& leaf) noexcept {
+    std::array<std::size_t, kExpandedCells> cells;
+    std::array<double, kExpandedCells> degrees;
+    std::size_t size = 1;
+    cells[0] = 0;
+    degrees[0] = 1.0;
+    for (std::size_t k = 0; k + 1 < dimensions; ++k) {
+        const Level level = levels[k];
+        if (size * level.count > kExpandedCells) return false;
+        // In place, from the back, so that no source entry is overwritten before it is read.
+        for (std::size_t p = size; p-- > 0;) {
+            const std::size_t cell = cells[p];
+            const double degree = degrees[p];
+            for (std::size_t j = level.count; j-- > 0;) {
+                cells[p * level.count + j] = cell + level.terms[j] * level.stride;
+                degrees[p * level.count + j] = conjunction(degree, level.degrees[j]);
+            }
+        }
+        size *= level.count;
+    }
+    const Level last = levels[dimensions - 1];
+    for (std::size_t p = 0; p < size; ++p) {
+        for (std::size_t j = 0; j < last.count; ++j) {
+            leaf(cells[p] + last.terms[j] * last.stride, conjunction(degrees[p], last.degrees[j]));
         }
     }
+    return true;
 }
 
-// The same for any depth, with an odometer.
+// The same for any number of combinations, one cell at a time.
 template <class Conjunction, class Leaf>
-void odometer_visit(const std::size_t* offsets, const double* degrees, const std::size_t* counts,
-                    std::size_t width, std::size_t dimensions, Conjunction conjunction, Leaf& leaf) noexcept {
+void odometer_visit(const Level* levels, std::size_t dimensions, Conjunction conjunction, Leaf& leaf) noexcept {
     std::array<std::size_t, kMaxGridVariables> odometer{};
     std::array<double, kMaxGridVariables + 1> prefix_degree;
     std::array<std::size_t, kMaxGridVariables + 1> prefix_cell;
@@ -137,14 +207,14 @@ void odometer_visit(const std::size_t* offsets, const double* degrees, const std
     std::size_t changed = 0;
     for (;;) {
         for (std::size_t k = changed; k < dimensions; ++k) {
-            const std::size_t j = k * width + odometer[k];
-            prefix_cell[k + 1] = prefix_cell[k] + offsets[j];
-            prefix_degree[k + 1] = conjunction(prefix_degree[k], degrees[j]);
+            const std::size_t j = odometer[k];
+            prefix_cell[k + 1] = prefix_cell[k] + levels[k].terms[j] * levels[k].stride;
+            prefix_degree[k + 1] = conjunction(prefix_degree[k], levels[k].degrees[j]);
         }
         leaf(prefix_cell[dimensions], prefix_degree[dimensions]);
         std::size_t k = dimensions;
         while (k-- > 0) {
-            if (++odometer[k] < counts[k]) break;
+            if (++odometer[k] < levels[k].count) break;
             odometer[k] = 0;
         }
         if (k == static_cast<std::size_t>(-1)) return;
@@ -152,18 +222,69 @@ void odometer_visit(const std::size_t* offsets, const double* degrees, const std
     }
 }
 
-template <class Conjunction, class Leaf>
-void visit_cells(const std::size_t* offsets, const double* degrees, const std::size_t* counts,
-                 std::size_t width, std::size_t dimensions, Conjunction conjunction, Leaf& leaf) noexcept {
-    switch (dimensions) {
-        case 1: return nest<1>(offsets, degrees, counts, width, 0, 0, 1.0, conjunction, leaf);
-        case 2: return nest<2>(offsets, degrees, counts, width, 0, 0, 1.0, conjunction, leaf);
-        case 3: return nest<3>(offsets, degrees, counts, width, 0, 0, 1.0, conjunction, leaf);
-        case 4: return nest<4>(offsets, degrees, counts, width, 0, 0, 1.0, conjunction, leaf);
-        case 5: return nest<5>(offsets, degrees, counts, width, 0, 0, 1.0, conjunction, leaf);
-        case 6: return nest<6>(offsets, degrees, counts, width, 0, 0, 1.0, conjunction, leaf);
-        default: return odometer_visit(offsets, degrees, counts, width, dimensions, conjunction, leaf);
+// The common case of a grid whose neighbouring terms overlap pairwise: at most 2 nonzero
+// terms per variable. A variable with one is given a second slot of degree 0 (pointing at the
+// same cell), so every visit is the full 2^dimensions cells as straight-line code without a
+// loop bound to test. A degree-0 cell adds exactly nothing: min(d, 0) = d * 0 = 0 (degrees
+// are finite and nonnegative), its activation is 0 and 0 * value = 0 for a finite value.
+struct PairLevel {
+    std::array<std::size_t, 2> offset;
+    std::array<double, 2> degree;
+};
+
+template <std::size_t Depth, class Conjunction, class Leaf>
+inline void pair_nest(const PairLevel* levels, std::size_t cell, double degree, Conjunction conjunction,
+                      Leaf& leaf) noexcept {
+    const PairLevel& level = *levels;
+    for (std::size_t j = 0; j < 2; ++j) {
+        const std::size_t next_cell = cell + level.offset[j];
+        const double next_degree = conjunction(degree, level.degree[j]);
+        if constexpr (Depth == 1) {
+            leaf(next_cell, next_degree);
+        } else {
+            pair_nest<Depth - 1>(levels + 1, next_cell, next_degree, conjunction, leaf);
+        }
     }
+}
+
+// Visits the cells with pair_nest when every variable has at most 2 nonzero terms and the
+// grid has at most 6 variables; false otherwise.
+template <class Conjunction, class Leaf>
+bool pair_visit(const Level* levels, std::size_t dimensions, Conjunction conjunction, Leaf& leaf) noexcept {
+    constexpr std::size_t kMaxPairDepth = 6;
+    if (dimensions > kMaxPairDepth) return false;
+    std::array<PairLevel, kMaxPairDepth> pairs{};
+    for (std::size_t k = 0; k < dimensions; ++k) {
+        const Level& level = levels[k];
+        if (level.count > 2) return false;
+        const std::size_t first = level.terms[0] * level.stride;
+        pairs[k].offset = {first, level.count == 2 ? level.terms[1] * level.stride : first};
+        pairs[k].degree = {level.degrees[0], level.count == 2 ? level.degrees[1] : 0.0};
+    }
+    switch (dimensions) {
+        case 1: pair_nest<1>(pairs.data(), 0, 1.0, conjunction, leaf); break;
+        case 2: pair_nest<2>(pairs.data(), 0, 1.0, conjunction, leaf); break;
+        case 3: pair_nest<3>(pairs.data(), 0, 1.0, conjunction, leaf); break;
+        case 4: pair_nest<4>(pairs.data(), 0, 1.0, conjunction, leaf); break;
+        case 5: pair_nest<5>(pairs.data(), 0, 1.0, conjunction, leaf); break;
+        default: pair_nest<6>(pairs.data(), 0, 1.0, conjunction, leaf); break;
+    }
+    return true;
+}
+
+template <class Conjunction>
+inline constexpr bool kZeroAnnihilates = false;  // not known for an arbitrary t-norm's code
+template <>
+inline constexpr bool kZeroAnnihilates<MinimumOp> = true;
+template <>
+inline constexpr bool kZeroAnnihilates<ProductOp> = true;
+
+template <class Conjunction, class Leaf>
+void visit_cells(const Level* levels, std::size_t dimensions, Conjunction conjunction, Leaf& leaf) noexcept {
+    if constexpr (kZeroAnnihilates<Conjunction>) {
+        if (pair_visit(levels, dimensions, conjunction, leaf)) return;
+    }
+    if (!expand_visit(levels, dimensions, conjunction, leaf)) odometer_visit(levels, dimensions, conjunction, leaf);
 }
 
 }  // namespace
@@ -183,25 +304,15 @@ void Evaluation::run_grid(const Plan::Block& block, Conjunction conjunction) con
     const Plan::Grid& grid = *block.grid;
     const std::size_t dimensions = grid.variables.size();
     const std::size_t width = plan.max_terms_per_input;
-    std::size_t* offsets = workspace.active_offsets_.data();
-    double* degrees = workspace.active_degrees_.data();
-    // Per-variable counts on the stack (dimensions <= kMaxGridVariables), so that nothing the
+    // The levels live on the stack (dimensions <= kMaxGridVariables), so that nothing the
     // visit writes can alias what it reads.
-    std::array<std::size_t, kMaxGridVariables> counts;
+    std::array<Level, kMaxGridVariables> levels{};
     for (std::size_t k = 0; k < dimensions; ++k) {
-        const Plan::Input& input = plan.inputs[grid.variables[k]];
-        const std::size_t stride = grid.strides[k];
-        std::size_t count = 0;
-        for (std::size_t t = input.term_begin; t < input.term_end; ++t) {
-            const double membership = workspace.memberships_[t];
-            if (membership > 0.0) {
-                offsets[k * width + count] = (t - input.term_begin) * stride;
-                degrees[k * width + count] = membership;
-                ++count;
-            }
-        }
+        const std::size_t v = grid.variables[k];
+        const std::size_t count = workspace.active_counts_[v];
         if (count == 0) return;  // some input has no nonzero term: no rule of the block fires
-        counts[k] = count;
+        levels[k] = Level{workspace.active_terms_.data() + v * width, workspace.active_degrees_.data() + v * width,
+                          count, grid.strides[k]};
     }
     if (grid.sugeno_output >= 0) {
         const double* cell_weights = grid.cell_weights.data();
@@ -213,7 +324,7 @@ void Evaluation::run_grid(const Plan::Block& block, Conjunction conjunction) con
             weighted_sum += activation * cell_values[cell];
             weight_sum += activation;
         };
-        visit_cells(offsets, degrees, counts.data(), width, dimensions, conjunction, leaf);
+        visit_cells(levels.data(), dimensions, conjunction, leaf);
         workspace.weighted_sums_[static_cast<std::size_t>(grid.sugeno_output)] += weighted_sum;
         workspace.weight_sums_[static_cast<std::size_t>(grid.sugeno_output)] += weight_sum;
         return;
@@ -225,7 +336,7 @@ void Evaluation::run_grid(const Plan::Block& block, Conjunction conjunction) con
             if (activation > 0.0) fire_fast(block, rule, activation);
         }
     };
-    visit_cells(offsets, degrees, counts.data(), width, dimensions, conjunction, leaf);
+    visit_cells(levels.data(), dimensions, conjunction, leaf);
 }
 
 void Evaluation::run_block(const Plan::Block& block) const noexcept {
@@ -291,7 +402,7 @@ void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,
         return;
     }
     const Evaluation evaluation{plan, workspace};
-    if (!evaluation.fuzzify(inputs)) {
+    if (!evaluation.fuzzify(inputs, plan.needs_all_memberships)) {
         evaluation.write_defaults(outputs);
         return;
     }

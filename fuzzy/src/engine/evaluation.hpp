@@ -12,9 +12,11 @@ struct Evaluation {
     const Engine::Plan& plan;
     Workspace& workspace;
 
-    /// Stores the inputs after non-finite handling and locking, and fuzzifies them.
+    /// Stores the inputs after non-finite handling and locking, and fuzzifies them: the
+    /// nonzero terms of each input always, every term's membership slot when
+    /// `all_memberships` (the flat rule loop reads them; the grid path needs only the former).
     /// Returns false if an input is NaN (every output then takes its default).
-    bool fuzzify(std::span<const double> inputs) const noexcept;
+    bool fuzzify(std::span<const double> inputs, bool all_memberships = true) const noexcept;
     /// Clears the per-output accumulators.
     void reset() const noexcept;
     /// The antecedent degree of one rule (before its weight).

@@ -131,6 +131,14 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         plan.max_terms_per_input = std::max(plan.max_terms_per_input, variable.terms.size());
         plan.inputs.push_back(input);
     }
+    {
+        std::vector<std::vector<const Term*>> terms_per_input;
+        for (const Plan::Input& input : plan.inputs) {
+            terms_per_input.emplace_back(plan.input_terms.begin() + static_cast<std::ptrdiff_t>(input.term_begin),
+                                         plan.input_terms.begin() + static_cast<std::ptrdiff_t>(input.term_end));
+        }
+        plan.fuzzification = CompiledFuzzification::compile(terms_per_input);
+    }
     for (const OutputVariable& variable : definition.outputs) {
         Plan::Output output;
         output.range = variable.range;
@@ -195,6 +203,8 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         compiled.grid = try_grid(plan, block, compiled.rule_begin);
         plan.blocks.push_back(std::move(compiled));
     }
+    plan.needs_all_memberships = std::any_of(plan.blocks.begin(), plan.blocks.end(),
+                                             [](const Plan::Block& block) { return !block.grid; });
     for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
         Plan::Output& output = plan.outputs[o];
         output.activated_begin = plan.activated_capacity;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/fuzzification.hpp"
 #include "fuzzy/engine.hpp"
 
 namespace fuzzy {
@@ -90,6 +91,11 @@ struct Engine::Plan {
     std::size_t max_stack = 1;
     std::size_t activated_capacity = 0;
     std::size_t max_terms_per_input = 1;
+    /// Piecewise-linear inputs fuzzified from precomputed breakpoints (engine/fuzzification.hpp).
+    CompiledFuzzification fuzzification;
+    /// Some block runs the flat rule loop, which reads every membership slot; when all blocks
+    /// are grids, evaluation fills only the nonzero-term lists.
+    bool needs_all_memberships = true;
 };
 
 /// Grids have at most this many variables (their odometer state lives on the stack); blocks
