@@ -1,0 +1,247 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fuzzy/fuzzy.hpp"
+
+// The compiled fast paths (piecewise-linear fuzzification from breakpoints, the grid visit)
+// against the plain evaluation of the same engine. The plain engine is the same definition
+// rewritten so that neither fast path applies, without changing its meaning:
+// - each antecedent A becomes "(A) or (A)" (max(a, a) = a), which is not a plain conjunction,
+//   so every block runs the flat rule loop;
+// - each input gets one more term, a Gaussian that no rule uses, so no input is piecewise
+//   linear and every term goes through its virtual membership().
+
+namespace {
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kInf = std::numeric_limits<double>::infinity();
+
+struct RandomEngine {
+    std::string fast;   // JSON of the engine
+    std::string plain;  // JSON of the same engine, fast paths ruled out
+    std::vector<std::vector<double>> vertices;  // per input: every term parameter (x values)
+};
+
+std::string number(double value) {
+    std::ostringstream out;
+    out.precision(17);
+    out << value;
+    return out.str();
+}
+
+// A term of input range [0, 10]; smooth terms only when `smooth`.
+std::string random_term(std::mt19937_64& rng, bool smooth, std::vector<double>& xs) {
+    std::uniform_real_distribution<double> u(-1.0, 11.0);
+    std::vector<double> p{u(rng), u(rng), u(rng), u(rng)};
+    std::sort(p.begin(), p.end());
+    p[3] += 0.25;
+    // Exact vertices shared between terms, as in real partitions.
+    if (!xs.empty() && rng() % 2 == 0) p[0] = std::min(p[1], xs[rng() % xs.size()]);
+    const double height = rng() % 3 == 0 ? 0.7 : 1.0;
+    std::string type;
+    std::vector<double> parameters;
+    std::size_t kind = smooth ? 5 + rng() % 3 : rng() % 5;
+    if (kind == 4 && !(p[0] < p[1] && p[1] < p[2])) kind = 1;  // Discrete needs increasing x
+    switch (kind) {
+        case 0: type = "Triangle"; parameters = {p[0], p[1], p[3]}; break;
+        case 1: type = "Trapezoid"; parameters = p; break;
+        case 2: type = "Ramp"; parameters = rng() % 2 ? std::vector<double>{p[1], p[3]} : std::vector<double>{p[3], p[1]}; break;
+        case 3: type = "Rectangle"; parameters = {p[0], p[2]}; break;
+        case 4: type = "Discrete"; parameters = {p[0], 0.0, p[1], 1.0, p[2], 0.5, p[3], 0.0}; break;
+        case 5: type = "Gaussian"; parameters = {p[1], 0.5 + p[0] / 10}; break;
+        case 6: type = "Bell"; parameters = {p[1], 1.0 + p[0] / 10, 2.0}; break;
+        default: type = "Sigmoid"; parameters = {p[1], 2.0}; break;
+    }
+    if (type != "Gaussian" && type != "Bell" && type != "Sigmoid") {
+        for (std::size_t k = 0; k < parameters.size(); k += type == "Discrete" ? 2 : 1) xs.push_back(parameters[k]);
+    }
+    std::string text = R"({"type": ")" + type + R"(", "height": )" + number(height) + R"(, "parameters": [)";
+    for (std::size_t k = 0; k < parameters.size(); ++k) text += (k ? ", " : "") + number(parameters[k]);
+    return text + "]}";
+}
+
+RandomEngine random_engine(std::mt19937_64& rng) {
+    RandomEngine engine;
+    const std::size_t inputs = 1 + rng() % 4;
+    const bool mamdani = rng() % 3 == 0;  // a second, Mamdani output besides the Sugeno one
+    std::vector<std::size_t> term_counts;
+    std::string fast_inputs, plain_inputs;
+    for (std::size_t i = 0; i < inputs; ++i) {
+        const std::size_t terms = 2 + rng() % 4;
+        term_counts.push_back(terms);
+        const bool smooth_input = rng() % 4 == 0;
+        std::vector<double> xs;
+        std::string list;
+        for (std::size_t t = 0; t < terms; ++t) {
+            std::string term = random_term(rng, smooth_input && t == 0, xs);
+            list += std::string(t ? ", " : "") + R"({"name": "t)" + std::to_string(t) + R"(", )" + term.substr(1);
+        }
+        const std::string head = std::string(i ? ", " : "") + R"({"name": "x)" + std::to_string(i) +
+                                 R"(", "range": [0, 10], "lock_range": )" + (rng() % 2 ? "true" : "false") +
+                                 R"(, "terms": [)";
+        fast_inputs += head + list + "]}";
+        plain_inputs += head + list + R"(, {"name": "unused", "type": "Gaussian", "parameters": [5, 1]}]})";
+        engine.vertices.push_back(xs);
+    }
+    std::string outputs = R"({"name": "y", "range": [-10, 10], "default": 0.25, "defuzzifier": "WeightedAverage", "terms": [)";
+    for (int c = 0; c < 6; ++c) {
+        outputs += std::string(c ? ", " : "") + R"({"name": "c)" + std::to_string(c) +
+                   R"(", "type": "Constant", "parameters": [)" + number(std::uniform_real_distribution<double>(-9, 9)(rng)) + "]}";
+    }
+    outputs += "]}";
+    if (mamdani) {
+        outputs += R"(, {"name": "z", "range": [0, 1], "defuzzifier": {"type": "Centroid", "resolution": 200}, "terms": [
+            {"name": "lo", "type": "Triangle", "parameters": [0, 0, 0.6]},
+            {"name": "hi", "type": "Triangle", "parameters": [0.4, 1, 1]}]})";
+    }
+    const char* conjunctions[] = {"Minimum", "AlgebraicProduct", "HamacherProduct"};
+    const char* conjunction = conjunctions[rng() % 3];
+    const bool grid = rng() % 4 != 0;  // otherwise some rules use "or", hedges or fewer inputs
+    std::string fast_rules, plain_rules;
+    std::size_t cells = 1;
+    for (std::size_t count : term_counts) cells *= count;
+    std::size_t written = 0;
+    for (std::size_t cell = 0; cell < cells; ++cell) {
+        if (rng() % 5 == 0) continue;  // sparse tables too
+        std::string antecedent;
+        std::size_t rest = cell;
+        for (std::size_t i = 0; i < inputs; ++i) {
+            const std::size_t term = rest % term_counts[i];
+            rest /= term_counts[i];
+            std::string proposition = "x" + std::to_string(i) + " is " + (!grid && rng() % 4 == 0 ? "very " : "") +
+                                      "t" + std::to_string(term);
+            if (!grid && i > 0 && rng() % 4 == 0) {
+                antecedent += " or " + proposition;
+            } else {
+                antecedent += (i ? " and " : "") + proposition;
+            }
+        }
+        std::string consequent = "y is c" + std::to_string(rng() % 6);
+        if (mamdani) consequent += std::string(" and z is ") + (rng() % 2 ? "hi" : "lo");
+        const std::string weight = rng() % 4 == 0 ? " with 0.5" : "";
+        const std::string sep = written++ ? ", " : "";
+        fast_rules += sep + "\"if " + antecedent + " then " + consequent + weight + "\"";
+        plain_rules += sep + "\"if (" + antecedent + ") or (" + antecedent + ") then " + consequent + weight + "\"";
+    }
+    if (written == 0) {
+        fast_rules = plain_rules = "\"if x0 is t0 then y is c0\"";
+    }
+    const auto json = [&](const std::string& input_list, const std::string& rules) {
+        return R"({"inputs": [)" + input_list + R"(], "outputs": [)" + outputs +
+               R"(], "rule_blocks": [{"conjunction": ")" + conjunction +
+               R"(", "disjunction": "Maximum", "implication": "Minimum", "rules": [)" + rules + "]}]}";
+    };
+    engine.fast = json(fast_inputs, fast_rules);
+    engine.plain = json(plain_inputs, plain_rules);
+    return engine;
+}
+
+bool same(double a, double b, double tolerance) {
+    if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+    return std::abs(a - b) <= tolerance;
+}
+
+}  // namespace
+
+TEST_CASE("Fast paths equal the plain evaluation on random engines and inputs", "[engine][fast][grid]") {
+    std::mt19937_64 rng(20261214);
+    for (int trial = 0; trial < 300; ++trial) {
+        const RandomEngine definition = random_engine(rng);
+        INFO("trial " << trial << "\n" << definition.fast);
+        const fuzzy::Engine fast = fuzzy::load_engine_from_string(definition.fast);
+        const fuzzy::Engine plain = fuzzy::load_engine_from_string(definition.plain);
+        fuzzy::Workspace fast_workspace = fast.make_workspace();
+        fuzzy::Workspace plain_workspace = plain.make_workspace();
+        const std::size_t inputs = fast.inputs().size();
+        std::vector<double> fast_out(fast.outputs().size()), plain_out(plain.outputs().size());
+        for (int row = 0; row < 200; ++row) {
+            std::vector<double> x(inputs);
+            for (std::size_t i = 0; i < inputs; ++i) {
+                const std::vector<double>& vertices = definition.vertices[i];
+                switch (rng() % 10) {
+                    case 0: case 1: case 2:  // exact vertices, where pieces meet and sets jump
+                        x[i] = vertices.empty() ? 5.0 : vertices[rng() % vertices.size()];
+                        break;
+                    case 3: x[i] = std::uniform_real_distribution<double>(-5, 15)(rng); break;  // out of range
+                    case 4: x[i] = row % 7 == 0 ? kNaN : (rng() % 2 ? kInf : -kInf); break;
+                    default: x[i] = std::uniform_real_distribution<double>(0, 10)(rng); break;
+                }
+            }
+            fast.evaluate(x, fast_out, fast_workspace);
+            plain.evaluate(x, plain_out, plain_workspace);
+            for (std::size_t o = 0; o < fast_out.size(); ++o) {
+                INFO("row " << row << " output " << o << " fast " << fast_out[o] << " plain " << plain_out[o]);
+                // Mamdani outputs integrate the same set sampled at the same points.
+                REQUIRE(same(fast_out[o], plain_out[o], 1e-12));
+            }
+        }
+    }
+}
+
+TEST_CASE("The compiled fuzzification reproduces every term's membership", "[engine][fast]") {
+    // One input per shape, evaluated at its vertices, between them and beyond: a one-rule-per-
+    // term Sugeno engine whose output is the degree of that term (the weighted average of
+    // constant 1 against a rule that always fires at weight 1 with constant 0 would need an
+    // extra input; instead each term's rule is its own block-free engine).
+    const char* shapes[] = {
+        R"({"type": "Triangle", "parameters": [1, 1, 4]})",       R"({"type": "Triangle", "parameters": [1, 4, 4]})",
+        R"({"type": "Trapezoid", "parameters": [1, 2, 2, 6]})",   R"({"type": "Rectangle", "parameters": [2, 5]})",
+        R"({"type": "Ramp", "parameters": [6, 2]})",              R"({"type": "Ramp", "parameters": [2, 6]})",
+        R"({"type": "Discrete", "parameters": [1, 0.2, 3, 1, 5, 0.4, 7, 0.9]})",
+    };
+    for (const char* shape : shapes) {
+        INFO(shape);
+        const std::string json = std::string(R"({"inputs": [{"name": "x", "range": [0, 8], "terms": [{"name": "a", )") +
+                                 (shape + 1) + R"(, {"name": "one", "type": "Rectangle", "parameters": [-100, 100]}]}],
+            "outputs": [{"name": "y", "range": [0, 1], "defuzzifier": "WeightedSum", "terms": [
+              {"name": "one", "type": "Constant", "parameters": [1]}]}],
+            "rule_blocks": [{"rules": ["if x is a then y is one"]}]})";
+        const fuzzy::Engine engine = fuzzy::load_engine_from_string(json);
+        const fuzzy::Term& term = *engine.inputs()[0].terms[0].shape;
+        for (double x = -1.0; x <= 9.0; x += 0.125) {
+            // WeightedSum of one rule with constant 1 is the rule's activation: the degree.
+            const double expected = term.membership(x);
+            const double got = engine.evaluate(std::vector<double>{x})[0];
+            INFO("x = " << x);
+            if (expected == 0.0) {
+                CHECK(std::isnan(got));  // no rule fired: the default
+            } else {
+                CHECK(got == Approx(expected).margin(1e-15));
+            }
+        }
+    }
+}
+
+TEST_CASE("Exact centroid of the track-keeping base agrees with 10^6-sample integration", "[engine][exact]") {
+    const std::string path = std::string(FUZZY_RULES_DIR) + "/track_keeping.json";
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    const auto with_resolution = [&](int resolution) {
+        fuzzy::EngineDefinition definition = fuzzy::read_engine_definition(text.str(), path);
+        for (fuzzy::OutputVariable& output : definition.outputs) {
+            output.defuzzifier = fuzzy::make_defuzzifier("Centroid", resolution);
+        }
+        return fuzzy::Engine(std::move(definition));
+    };
+    const fuzzy::Engine exact = with_resolution(0);
+    const fuzzy::Engine sampled = with_resolution(1'000'000);
+    REQUIRE(exact.outputs()[0].defuzzifier->resolution() == 0);
+    for (double d = -0.5; d <= 5.5; d += 0.0625) {
+        const std::vector<double> x{d};
+        const auto e = exact.evaluate(x);
+        const auto s = sampled.evaluate(x);
+        INFO("d = " << d);
+        // Midpoint sampling of these shapes at 10^6 points is accurate to about 1e-12.
+        CHECK(e[0] == Approx(s[0]).margin(1e-9));
+        CHECK(e[1] == Approx(s[1]).margin(1e-9));
+    }
+}
