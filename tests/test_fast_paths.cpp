@@ -235,7 +235,14 @@ TEST_CASE("Exact centroid of the track-keeping base agrees with 10^6-sample inte
     const fuzzy::Engine exact = with_resolution(0);
     const fuzzy::Engine sampled = with_resolution(1'000'000);
     REQUIRE(exact.outputs()[0].defuzzifier->resolution() == 0);
-    for (double d = -0.5; d <= 5.5; d += 0.0625) {
+    std::vector<double> ds;
+    for (double d = -0.5; d <= 5.5; d += 0.0625) ds.push_back(d);
+    // Near + Middle = 1 here, so the clipping corners of S and M fall within an ulp of each
+    // other: once a 0/0 slope and a read past the line table (a wrong beta, 0.148).
+    ds.push_back(0.73896014637909124);
+    std::mt19937_64 rng(7);
+    for (int k = 0; k < 200; ++k) ds.push_back(std::uniform_real_distribution<double>(0, 5)(rng));
+    for (const double d : ds) {
         const std::vector<double> x{d};
         const auto e = exact.evaluate(x);
         const auto s = sampled.evaluate(x);

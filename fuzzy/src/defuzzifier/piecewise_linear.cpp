@@ -69,6 +69,10 @@ bool for_each_linear_piece(const FuzzyOutput& output, double minimum, double max
         // two interior samples give it exactly.
         const double p = x0 + width / 3.0;
         const double q = x0 + 2.0 * width / 3.0;
+        // Breakpoints a few ulps apart (a clipping corner landing on another term's corner up
+        // to rounding) leave no room for two distinct samples: the slope would be 0/0. Such an
+        // interval holds no area worth the name (width * height, both tiny); skip it.
+        if (!(x0 < p && p < q && q < x1)) continue;
         for (std::size_t t = 0; t < output.terms.size(); ++t) {
             const double yp = output.terms[t].membership(p);
             const double yq = output.terms[t].membership(q);
@@ -95,6 +99,7 @@ bool for_each_linear_piece(const FuzzyOutput& output, double minimum, double max
                     best_y = y;
                 }
             }
+            if (best == output.terms.size()) return false;  // no finite line: sample instead
             double next = x1;
             for (std::size_t t = 0; t < output.terms.size(); ++t) {
                 if (lines[t].slope <= lines[best].slope) continue;
