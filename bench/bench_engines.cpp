@@ -341,9 +341,6 @@ void print_centroid_errors(const Case& exact, const Case& sampled, Case& fuzzyli
             for (std::size_t j = 0; j < ref.size(); ++j) worst[k] = std::max(worst[k], std::abs(value[j] - ref[j]));
         };
         value = exact.ours.evaluate(in);
-        if (std::getenv("FUZZY_BENCH_DEBUG") != nullptr) {
-            std::fprintf(stderr, "row %zu d=%.17g exact %.17g %.17g ref %.17g %.17g\n", r, in[0], value[0], value[1], ref[0], ref[1]);
-        }
         track(0);
         value = sampled.ours.evaluate(in);
         track(1);
