@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "fuzzy/fuzzy_output.hpp"
@@ -30,8 +31,9 @@ private:
     std::vector<double> weight_sums_;      // one per output (Sugeno)
     std::vector<ActivatedTerm> activated_; // per-output segments (Mamdani)
     std::vector<std::size_t> activated_counts_;
-    // Grid path, per grid variable: the nonzero terms' cell offsets and degrees.
-    std::vector<std::size_t> active_offsets_;
+    // Per input (max_terms_per_input slots each): the nonzero terms' indices and degrees, in
+    // term order, and their count; the grid path visits only these.
+    std::vector<std::uint32_t> active_terms_;
     std::vector<double> active_degrees_;
     // General path: each rule's activation degree and a selection order (block-sized).
     std::vector<double> rule_degrees_;
@@ -40,6 +42,7 @@ private:
     std::vector<double> term_activation_;
     // State, not scratch: the last finite value of each output (lock-previous), NaN before.
     std::vector<double> previous_;
+    std::vector<std::size_t> active_counts_;
 };
 
 }  // namespace fuzzy

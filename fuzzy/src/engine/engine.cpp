@@ -334,12 +334,13 @@ Workspace Engine::make_workspace() const {
     workspace.weight_sums_.assign(plan.outputs.size(), 0.0);
     workspace.activated_.assign(plan.activated_capacity, ActivatedTerm{});
     workspace.activated_counts_.assign(plan.outputs.size(), 0);
-    workspace.active_offsets_.assign(plan.inputs.size() * plan.max_terms_per_input, 0);
+    workspace.active_terms_.assign(plan.inputs.size() * plan.max_terms_per_input, 0);
     workspace.active_degrees_.assign(plan.inputs.size() * plan.max_terms_per_input, 0.0);
     workspace.rule_degrees_.assign(plan.max_block_rules, 0.0);
     workspace.rule_order_.assign(plan.max_block_rules, 0);
     if (plan.chained) workspace.term_activation_.assign(plan.output_terms.size(), 0.0);
     workspace.previous_.assign(plan.outputs.size(), std::numeric_limits<double>::quiet_NaN());
+    workspace.active_counts_.assign(plan.inputs.size(), 0);
     return workspace;
 }
 

@@ -165,6 +165,14 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         plan.max_terms_per_input = std::max(plan.max_terms_per_input, variable.terms.size());
         plan.inputs.push_back(input);
     }
+    {
+        std::vector<std::vector<const Term*>> terms_per_input;
+        for (const Plan::Input& input : plan.inputs) {
+            terms_per_input.emplace_back(plan.input_terms.begin() + static_cast<std::ptrdiff_t>(input.term_begin),
+                                         plan.input_terms.begin() + static_cast<std::ptrdiff_t>(input.term_end));
+        }
+        plan.fuzzification = CompiledFuzzification::compile(terms_per_input);
+    }
     for (const OutputVariable& variable : definition.outputs) {
         Plan::Output output;
         output.range = variable.range;
@@ -242,6 +250,8 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         compiled.general = plan.chained || compiled.activation.method != Activation::Method::general;
         if (compiled.general) compiled.grid.reset();
     }
+    plan.needs_all_memberships = std::any_of(plan.blocks.begin(), plan.blocks.end(),
+                                             [](const Plan::Block& block) { return !block.grid; });
     for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
         Plan::Output& output = plan.outputs[o];
         build_sample_table(plan, output);

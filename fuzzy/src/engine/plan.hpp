@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/fuzzification.hpp"
 #include "fuzzy/engine.hpp"
 
 namespace fuzzy {
@@ -107,6 +108,11 @@ struct Engine::Plan {
     // Some antecedent tests an output: every fired consequent records its term's degree.
     bool chained = false;
     bool lock_previous = false;  // some output keeps its previous value
+    /// Piecewise-linear inputs fuzzified from precomputed breakpoints (engine/fuzzification.hpp).
+    CompiledFuzzification fuzzification;
+    /// Some block runs the flat rule loop, which reads every membership slot; when all blocks
+    /// are grids, evaluation fills only the nonzero-term lists.
+    bool needs_all_memberships = true;
 };
 
 /// Grids have at most this many variables (their odometer state lives on the stack); blocks
