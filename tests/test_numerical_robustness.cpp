@@ -45,6 +45,17 @@ const std::vector<TermSample> kMembershipSamples = {
     {"Sigmoid", {0.5, 4}},
     {"Sigmoid", {0.5, -4}},
     {"Discrete", {-2, 0, -1, 1, 1, 0.25, 3, 0.75}},
+    {"ZShape", {-1, 1}},
+    {"SShape", {-1, 1}},
+    {"PiShape", {-2, -1, 1, 2}},
+    {"Concave", {1, 2}},
+    {"Concave", {1, -2}},  // the falling branch
+    {"Cosine", {0, 2}},
+    {"Spike", {0, 1}},
+    {"Binary", {0, 1}},
+    {"Binary", {0, -1}},
+    {"SigmoidDifference", {-1, 5, 5, 1}},
+    {"SigmoidProduct", {-1, 5, -5, 1}},
 };
 const std::vector<TermSample> kSugenoSamples = {
     {"Constant", {2.5}},
@@ -101,6 +112,7 @@ TEST_CASE("every registered term type has a numerical-robustness sample", "[nume
     std::set<std::string> covered;
     for (const auto& s : kMembershipSamples) covered.insert(s.type);
     for (const auto& s : kSugenoSamples) covered.insert(s.type);
+    covered.insert("Function");  // built from a formula, not parameters: its own case below
     for (const std::string_view type : fuzzy::term_type_names()) {
         INFO("add parameters for '" << type << "' to tests/test_numerical_robustness.cpp");
         CHECK(covered.count(std::string(type)) == 1);
@@ -119,10 +131,31 @@ TEST_CASE("memberships stay in [0, height] on hostile values, and +-inf is the l
                 CHECK(mu >= 0.0);
                 CHECK(mu <= height);
             }
-            CHECK(term->membership(kInf) == term->membership(limits::max()));
-            CHECK(term->membership(-kInf) == term->membership(-limits::max()));
+            // The limit: equal, or (a hyperbolic tail such as Concave's) within a denormal.
+            CHECK(std::abs(term->membership(kInf) - term->membership(limits::max())) < 1e-300);
+            CHECK(std::abs(term->membership(-kInf) - term->membership(-limits::max())) < 1e-300);
             (void)term->membership(kNaN);  // unspecified, but no crash or sanitizer report
         }
+    }
+}
+
+TEST_CASE("a Function membership stays in [0, 1] on hostile values", "[numeric][term]") {
+    // Formulas that overflow, divide by zero or leave [0, 1] for some x: the term clips to
+    // [0, 1] and turns a NaN result for a finite x into 0 (docs/rule-format.md, Function).
+    for (const char* formula : {"1 / (1 + x^2)", "x / 0", "exp(x)", "log(x)", "sin(x) * 1e308 * 10", "x - x"}) {
+        INFO(formula);
+        fuzzy::TermContext context;
+        context.formula = formula;
+        const auto term = fuzzy::make_term("Function", {}, 1.0, context);
+        for (const double x : hostile_values()) {
+            INFO("x = " << x);
+            const double mu = term->membership(x);
+            CHECK(mu >= 0.0);
+            CHECK(mu <= 1.0);
+        }
+        // NaN in gives NaN out, as for every term; the engine never asks (a NaN input gives the
+        // outputs' defaults).
+        CHECK(std::isnan(term->membership(kNaN)));
     }
 }
 

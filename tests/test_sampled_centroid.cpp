@@ -43,6 +43,10 @@ RandomEngine random_engine(std::mt19937& rng, int resolution) {
     j.precision(17);
     j << R"({"name": "random", "inputs": [{"name": "x", "range": [)" << lo << ", " << hi << R"(], "terms": [)";
     for (int i = 0; i < inputs; ++i) j << (i ? ", " : "") << triangle("T" + std::to_string(i));
+    // An unused smooth term keeps x on the terms' own membership() (engine/fuzzification.cpp
+    // interpolates piecewise-linear inputs, equal only within 1e-15), so the degrees fed to both
+    // centroids are the same bits and the comparison below can be bitwise.
+    j << R"(, {"name": "G", "type": "Gaussian", "parameters": [0, 1]})";
     j << R"(]}], "outputs": [{"name": "y", "range": [)" << lo << ", " << hi
       << R"(], "aggregation": "Maximum", "defuzzifier": {"type": "Centroid", "resolution": )" << resolution
       << R"(}, "terms": [)";

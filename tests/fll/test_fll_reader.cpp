@@ -142,7 +142,8 @@ const Example kExamples[] = {
     {"takagi-sugeno/octave/linear_tip_calculator", 1e-8, "9-decimal .fld; tip slope up to ~1.25 per input", nullptr},
     // Unsupported: features the library does not have yet. The table stays honest by
     // asserting the exact error our reader gives.
-    {"takagi-sugeno/approximation", -1, "?", "?"},
+    // lock-previous and the Function sin(inputX)/inputX load; diffFx's Function reads outputs.
+    {"takagi-sugeno/approximation", -1, "49:28", "'outputFx' is an output variable: a Function reading outputs (a chained"},
     {"takagi-sugeno/octave/sugeno_tip_calculator", -1, "53:101",
      "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on"},
     {"tsukamoto/tsukamoto", -1, "14:32",
@@ -455,7 +456,7 @@ TEST_CASE("fll: malformed files give errors naming the line", "[fll][errors]") {
         {2, "InputVariable: x extra", "2:18", "expected one variable name after 'InputVariable:', got 'x extra'"},
         {2, "InputVariable: 2x", "2:16", "expected a variable name made of letters, digits and '_' (not starting with a digit), got '2x'"},
         {8, "OutputVariable: x", "8:17", "duplicate variable name 'x' (first at line 2)"},
-        {13, "  defuzzifier: WeightedAverage", "13:16", "WeightedAverage Automatic means Tsukamoto inference for term 'low' (Triangle, line 16), which is not supported yet (supported: TakagiSugeno, with Constant or Linear terms)"},
+        {13, "  defuzzifier: WeightedAverage", "13:16", "WeightedAverage Automatic means Tsukamoto inference for term 'low' (Triangle, line 16), which is not supported yet (supported: TakagiSugeno, with Constant, Linear or Function terms)"},
         {1, "description: first", "1:1", "expected 'Engine: NAME' before the engine's description"},
     };
     for (const Case& c : cases) {

@@ -125,7 +125,9 @@ std::optional<Plan::Grid> try_grid(const Plan& plan, const RuleBlock& block, std
 // The points are the ones Centroid::defuzzify samples, computed by the same expression.
 void build_sample_table(Plan& plan, Plan::Output& output) {
     const auto* centroid = dynamic_cast<const Centroid*>(output.defuzzifier);
-    if (centroid == nullptr || centroid->exact() || !output.merge_by_max ||
+    // The table holds midpoint samples; MATLAB's endpoint sampling (FIS) keeps the plain loop.
+    if (centroid == nullptr || centroid->exact() || centroid->sampling() != Sampling::midpoints ||
+        !output.merge_by_max ||
         output.implication != TNorm::minimum().function() ||
         output.aggregation.function() != SNorm::maximum().function()) {
         return;

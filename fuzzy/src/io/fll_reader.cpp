@@ -715,12 +715,13 @@ private:
                     // fuzzylite decides per term: Constant, Linear and Function terms are
                     // Takagi-Sugeno, any other (monotonic) term makes it Tsukamoto.
                     for (const RawTerm& term : variable.terms) {
-                        if (term.type.text != "Constant" && term.type.text != "Linear") {
+                        if (term.type.text != "Constant" && term.type.text != "Linear" &&
+                            term.type.text != "Function") {
                             fail(raw.line, mode_column,
                                  type + " Automatic means Tsukamoto inference for term '" + term.name.text +
                                      "' (" + term.type.text + ", line " + std::to_string(term.line) +
                                      "), which is not supported yet (supported: TakagiSugeno, with "
-                                     "Constant or Linear terms)");
+                                     "Constant, Linear or Function terms)");
                         }
                     }
                 }
