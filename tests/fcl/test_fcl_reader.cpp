@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -158,6 +159,9 @@ const Example kExamples[] = {
     {"hybrid/ObstacleAvoidance", 2e-9, "9-decimal .fld; Ramp slopes 1, Centroid 100", nullptr},
     {"hybrid/tipper", 1e-8, "9-decimal .fld; tip slope up to ~6 per input, 2 inputs", nullptr},
     {"mamdani/ObstacleAvoidance", 2e-9, "9-decimal .fld; Ramp slopes 1, Centroid 100", nullptr},
+    {"mamdani/Laundry", 0.33, "chained; FCL has no resolution: MeanOfMaximum 100, the .fld's 500 (fuzzylite on the FCL: 0.32)", nullptr},
+    {"mamdani/SimpleDimmerChained", 4e-4, "chained; FCL has no resolution: Centroid 100, the .fld's 200 (fuzzylite on the FCL: 3.9e-04)", nullptr},
+    {"mamdani/SimpleDimmerInverse", 4e-4, "chained; FCL has no resolution: Centroid 100, the .fld's 200 (fuzzylite on the FCL: 3.9e-04)", nullptr},
     {"mamdani/SimpleDimmer", 5e-5, "FCL has no resolution: Centroid 100, the .fld's 200 (fuzzylite on the FCL: 4.4e-05)", nullptr},
     {"mamdani/octave/mamdani_tip_calculator", 3e-3, "FCL has no resolution: Centroid 100, the .fld's 200 (fuzzylite on the FCL: 0.0027)", nullptr},
     {"takagi-sugeno/ObstacleAvoidance", 2e-9, "9-decimal .fld; weighted average, slope < 1", nullptr},
@@ -169,12 +173,9 @@ const Example kExamples[] = {
     {"mamdani/octave/investment_portfolio", 1e-3, "FCL has no resolution: Centroid 100, the .fld's 200 (fuzzylite on the FCL: 9.1e-04)", nullptr},
     // Unsupported, as in FLL: the table stays honest by asserting the exact error.
 
-    {"mamdani/Laundry", -1, "54:15",
-     "'Detergent' is an output variable: chained outputs used as inputs are not supported yet"},
-    {"mamdani/SimpleDimmerChained", -1, "46:15", "'Power' is an output variable: chained outputs used as inputs"},
-    {"mamdani/SimpleDimmerInverse", -1, "46:15", "'Power' is an output variable: chained outputs used as inputs"},
 
-    {"takagi-sugeno/approximation", -1, "40:20", "DEFAULT := value | NC (no change: keep the previous output)"},
+    // NC (lock-previous) loads; diffFx's Function reads the outputs outputFx and trueFx.
+    {"takagi-sugeno/approximation", -1, "52:25", "column 6: expected a variable (known: x, inputX; constants: pi, e), found 'outputFx'"},
     {"takagi-sugeno/octave/sugeno_tip_calculator", -1, "57:104",
      "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on"},
     {"tsukamoto/tsukamoto", -1, "28:12", "COGS on term 'b' (Ramp, line 25) means Tsukamoto inference"},
@@ -205,11 +206,12 @@ double max_difference(const fuzzy::Engine& a, const fuzzy::Engine& b, const std:
 /// Our reading of the example's FLL twin, with its Centroid resolution set to the 100 samples
 /// an FCL reader uses.
 fuzzy::Engine fll_at_resolution_100(const Example& example) {
-    std::string text = read_text(example_path(example, ".fll"));
-    const std::string from = "defuzzifier: Centroid 200";
-    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from)) {
-        text = text.substr(0, at) + "defuzzifier: Centroid 100" + text.substr(at + from.size());
-    }
+    // FCL cannot carry a resolution, so its twin samples 100 points: set every integrating
+    // defuzzifier of the FLL (Centroid 200, MeanOfMaximum 500, ...) to 100 as well.
+    static const std::regex integral(
+        R"((defuzzifier: (Centroid|Bisector|MeanOfMaximum|SmallestOfMaximum|LargestOfMaximum)) [0-9]+)");
+    const std::string text =
+        std::regex_replace(read_text(example_path(example, ".fll")), integral, "$1 100");
     return fuzzy::load_fll_from_string(text, example_path(example, ".fll").string());
 }
 
@@ -496,16 +498,11 @@ TEST_CASE("fcl: malformed files give errors naming line:column", "[fcl][errors]"
         {21, "", "17:1", "output 'y' needs a METHOD (e.g. 'METHOD : COG;' or 'METHOD : COGS;')"},
         {22, "  ACCU : MAXIMAL;", "22:10", "unknown s-norm 'MAXIMAL' after ACCU (expected one of: MAX, ASUM, PROBOR, BSUM, DSUM, ESUM, HSUM, NMAX, NSUM, SUM, or fuzzylite's class names)"},
         {22, "", "21:12", "output 'y' uses COG, which needs an aggregation: add 'ACCU : MAX;' (or another s-norm) to its DEFUZZIFY block"},
-        {23, "  DEFAULT := NC;", "23:14", "DEFAULT := NC (no change: keep the previous output) is not supported yet; give a number or nan"},
-        {23, "  DEFAULT := 0 | NC;", "23:18", "DEFAULT := value | NC (no change: keep the previous output) is not supported yet; drop '| NC'"},
-        {23, "  LOCK : PREVIOUS;", "23:10", "LOCK : PREVIOUS (keep the previous output when no rule fires) is not supported yet; use DEFAULT := value"},
         {23, "  DEFAULT := none;", "23:14", "expected a number for DEFAULT (a number, nan or NC), got 'none'"},
         {27, "  AND : HPRODUCT;", "27:9", "unknown t-norm 'HPRODUCT' after AND (expected one of: MIN, PROD, BDIF, DPROD, EPROD, HPROD, NMIN, or fuzzylite's class names)"},
         {29, "  ACT : Highest;", "29:9", "activation method 'Highest' is not supported yet (ACT takes a t-norm, the implication: MIN or PROD)"},
         {29, "", "30:29", "output 'y' is Mamdani (COG) but the rule block has no ACT operator (e.g. 'ACT : MIN;')"},
         {29, "  ACT : MIN", "30:3", "expected ';' after ACT, got 'RULE'"},
-        {30, "  RULE 1 : if x is any then y is high;", "30:20", "the hedge 'any' is not supported yet"},
-        {30, "  RULE 1 : if y is low then y is high;", "30:15", "'y' is an output variable: chained outputs used as inputs are not supported yet (antecedents may test input variables only)"},
         {30, "  RULE 1 : if x is lo then y is high;", "line 30", "in rule 'if x is lo then y is high': column 9: expected a term of input 'x' (known: low, high), found 'lo'"},
         {30, "  RULE 1 : if x is low then y is very high and y is low;", "30:44", "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on to the next consequent and this library does not, so the rule is not supported (write one rule per hedged consequent)"},
         {30, "  (* unterminated", "30:3", "unterminated comment: '(*' without '*)'"},
@@ -570,5 +567,29 @@ TEST_CASE("fcl: load_fcl names the file", "[fcl][errors]") {
     } catch (const fuzzy::Error& error) {
         CHECK(error.source() == "/nonexistent/engine.fcl");
         CHECK(error.detail() == "cannot open file");
+    }
+}
+
+TEST_CASE("fcl: NC and LOCK : PREVIOUS keep the previous output (lock_previous)", "[fcl]") {
+    // kGood's line 23 is DEFUZZIFY y's DEFAULT; each spelling turns lock_previous on.
+    for (const char* spelling : {"  DEFAULT := 0.25 | NC;", "  DEFAULT := NC;", "  LOCK : PREVIOUS;"}) {
+        INFO(spelling);
+        std::vector<std::string> lines;
+        std::istringstream in(kGood);
+        for (std::string l; std::getline(in, l);) lines.push_back(l);
+        if (std::string(spelling).find("DEFAULT") != std::string::npos) {
+            lines[22] = spelling;  // replaces "DEFAULT := nan;"
+        } else {
+            lines.insert(lines.begin() + 22, spelling);
+        }
+        std::string text;
+        for (const std::string& l : lines) text += l + "\n";
+        const fuzzy::Engine engine = fuzzy::load_fcl_from_string(text, "nc.fcl");
+        CHECK(engine.outputs()[0].lock_previous);
+        if (std::string(spelling).find("0.25") != std::string::npos) CHECK(engine.outputs()[0].default_value == 0.25);
+        // Written back as fuzzylite does ("| NC" after the default) and read again the same.
+        const std::string written = fuzzy::to_fcl(engine);
+        CHECK(written.find("| NC;") != std::string::npos);
+        CHECK(fuzzy::load_fcl_from_string(written, "again.fcl").outputs()[0].lock_previous);
     }
 }

@@ -354,6 +354,7 @@ struct RawVariable {
     std::optional<Range> range;
     Token range_token;
     bool lock_range = false;
+    bool lock_previous = false;  ///< LOCK : PREVIOUS or DEFAULT := ... NC
     std::optional<SNorm> accu;
     std::optional<Token> method;
     std::string method_name;  ///< ours, e.g. "Centroid"
@@ -554,8 +555,7 @@ private:
             if (flag.is("RANGE")) {
                 variable.lock_range = true;
             } else if (flag.is("PREVIOUS") && variable.output) {
-                fail(flag, "LOCK : PREVIOUS (keep the previous output when no rule fires) is not supported yet; "
-                           "use DEFAULT := value");
+                variable.lock_previous = true;
             } else {
                 fail(flag, std::string("expected ") + (variable.output ? "RANGE or PREVIOUS" : "RANGE") +
                                " after LOCK :, got " + flag.shown());
@@ -597,7 +597,11 @@ private:
         expect_symbol(":=", "after DEFAULT");
         const Token value = lexer_.peek();
         if (value.is("NC")) {
-            fail(value, "DEFAULT := NC (no change: keep the previous output) is not supported yet; give a number or nan");
+            // No change: keep the previous output, NaN until there is one (fuzzylite's reading).
+            (void)lexer_.next();
+            variable.lock_previous = true;
+            variable.default_token = value;
+            return;
         }
         Token where;
         variable.default_value = expect_number("DEFAULT (a number, nan or NC)", &where);
@@ -606,7 +610,7 @@ private:
             (void)lexer_.next();
             const Token nc = lexer_.next();
             if (!nc.is("NC")) fail(nc, "expected NC after '|' in DEFAULT, got " + nc.shown());
-            fail(nc, "DEFAULT := value | NC (no change: keep the previous output) is not supported yet; drop '| NC'");
+            variable.lock_previous = true;
         }
     }
 
@@ -963,6 +967,7 @@ private:
             output.name = variable.name.text;
             output.range = *variable.range;
             output.lock_range = variable.lock_range;
+            output.lock_previous = variable.lock_previous;
             output.default_value = variable.default_value;
             if (variable.default_token) {
                 locations_.emplace_back(pointer + "/default", at(variable.default_token->line, variable.default_token->column));
@@ -1068,18 +1073,10 @@ private:
                 if (key == "or" && !block.disjunction) {
                     fail_in_rule(rule, word, "the rule uses 'or' but the rule block has no OR operator (e.g. 'OR : MAX;')");
                 }
-                if (key == "any" && (previous == "is" || is_hedge(previous))) {
-                    fail_in_rule(rule, word, "the hedge 'any' is not supported yet");
-                }
             }
             if (w + 1 < words.size() && lower(words[w + 1].text) == "is") {
                 const RawVariable* variable = find_variable(word.text);
                 if (!variable) continue;  // the rule parser names the problem
-                if (!consequent && variable->output) {
-                    fail_in_rule(rule, word,
-                                 "'" + word.text + "' is an output variable: chained outputs used as inputs are not "
-                                 "supported yet (antecedents may test input variables only)");
-                }
                 if (consequent && variable->output && !block.implication && variable->method &&
                     variable->method_name != "WeightedAverage" && variable->method_name != "WeightedSum") {
                     fail_in_rule(rule, word,

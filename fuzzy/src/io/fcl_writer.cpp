@@ -183,7 +183,8 @@ std::string to_fcl(const Engine& engine) {
         if (!output.defuzzifier->is_weighted()) {
             line(out, "ACCU : " + keyword(kNorms, output.aggregation.name(), "aggregation", source) + ";");
         }
-        line(out, "DEFAULT := " + format_number(output.default_value) + ";");
+        // fuzzylite writes keep-the-previous-value as "| NC" after the default.
+        line(out, "DEFAULT := " + format_number(output.default_value) + (output.lock_previous ? " | NC;" : ";"));
         if (output.lock_range) line(out, "LOCK : RANGE;");
         out += "END_DEFUZZIFY\n";
     }
