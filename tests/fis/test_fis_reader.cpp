@@ -19,45 +19,17 @@
 #include "fuzzy/io/fis_writer.hpp"
 #include "fuzzy/io/json_loader.hpp"
 
+#include "../support/fld_replay.hpp"
+
 namespace {
 
 const std::filesystem::path kDir = FUZZY_FIS_TESTS_DIR;
 
-std::string read_text(const std::filesystem::path& path) {
-    std::ifstream file(path, std::ios::binary);
-    REQUIRE(file);
-    std::ostringstream text;
-    text << file.rdbuf();
-    return text.str();
-}
-
-/// A table with a header row; columns are inputs then outputs, in FIS order.
-struct Table {
-    std::vector<std::string> names;
-    std::vector<std::vector<double>> rows;
-};
-
-Table read_table(const std::filesystem::path& path) {
-    std::istringstream text(read_text(path));
-    Table table;
-    std::string line;
-    std::getline(text, line);
-    std::istringstream header(line);
-    for (std::string name; header >> name;) table.names.push_back(name);
-    while (std::getline(text, line)) {
-        std::istringstream fields(line);
-        std::vector<double> row;
-        for (std::string field; fields >> field;) {
-            row.push_back(field == "nan" || field == "-nan" || field == "NaN" ? std::nan("") : std::stod(field));
-        }
-        if (row.empty()) continue;
-        REQUIRE(row.size() == table.names.size());
-        table.rows.push_back(std::move(row));
-    }
-    return table;
-}
-
-bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+using fuzzy_test::read_text;
+using fuzzy_test::same;
+using fuzzy_test::Table;
+// A table with a header row; columns are inputs then outputs, in FIS order.
+const auto read_table = fuzzy_test::read_fld;
 
 /// Largest |ours - table| over every row and output (columns by position); NaN on one side
 /// only counts as infinite.

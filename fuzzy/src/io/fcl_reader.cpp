@@ -28,6 +28,10 @@
 namespace fuzzy {
 namespace {
 
+using detail::FuzzyliteTerm;
+using detail::kFuzzyliteActivations;
+using detail::kFuzzyliteTerms;
+
 // FCL is free-form: statements end with ';', except that fuzzylite writes its RULE
 // statements without one, one per line; so a rule ends at ';' or at the end of a line that
 // the next rule-block keyword follows. Keywords are case-insensitive; names are not.
@@ -64,39 +68,6 @@ constexpr std::array<Alias, 7> kMethods = {{{"COG", "Centroid"},
                                             {"RM", "LargestOfMaximum"},
                                             {"COGS", "WeightedAverage"},
                                             {"COGSS", "WeightedSum"}}};
-constexpr std::array<std::string_view, 6> kFuzzyliteActivations = {
-    "First", "Last", "Highest", "Lowest", "Proportional", "Threshold"};
-
-/// A fuzzylite term class: its shape parameter count (0: any) and their meaning.
-struct TermClass {
-    std::string_view name;
-    std::size_t parameters;
-    std::string_view meaning;
-};
-
-constexpr std::array<TermClass, 21> kTermClasses = {{
-    {"Bell", 3, "center width slope"},
-    {"Binary", 2, "start direction"},
-    {"Concave", 2, "inflection end"},
-    {"Constant", 1, "value"},
-    {"Cosine", 2, "center width"},
-    {"Discrete", 0, "x y pairs"},
-    {"Function", 0, "a formula"},
-    {"Gaussian", 2, "mean standardDeviation"},
-    {"GaussianProduct", 4, "meanA standardDeviationA meanB standardDeviationB"},
-    {"Linear", 0, "one coefficient per input, then a constant"},
-    {"PiShape", 4, "bottomLeft topLeft topRight bottomRight"},
-    {"Ramp", 2, "start end"},
-    {"Rectangle", 2, "start end"},
-    {"SShape", 2, "start end"},
-    {"Sigmoid", 2, "inflection slope"},
-    {"SigmoidDifference", 4, "left rising falling right"},
-    {"SigmoidProduct", 4, "left rising falling right"},
-    {"Spike", 2, "center width"},
-    {"Trapezoid", 4, "vertexA vertexB vertexC vertexD"},
-    {"Triangle", 3, "vertexA vertexB vertexC"},
-    {"ZShape", 2, "start end"},
-}};
 
 /// jFuzzyLogic's membership functions that are fuzzylite classes with reordered parameters:
 /// `order[i]` is the jFuzzyLogic position of our i-th parameter.
@@ -688,15 +659,15 @@ private:
             const std::string key = upper(first.text);
             const auto jfl = std::find_if(kJflTerms.begin(), kJflTerms.end(),
                                           [&](const JflTerm& t) { return upper(t.name) == key; });
-            const auto fuzzylite = std::find_if(kTermClasses.begin(), kTermClasses.end(),
-                                                [&](const TermClass& t) { return upper(t.name) == key; });
-            if (fuzzylite != kTermClasses.end()) {
+            const auto fuzzylite = std::find_if(kFuzzyliteTerms.begin(), kFuzzyliteTerms.end(),
+                                                [&](const FuzzyliteTerm& t) { return upper(t.name) == key; });
+            if (fuzzylite != kFuzzyliteTerms.end()) {
                 raw.type_name = fuzzylite->name;
             } else if (jfl != kJflTerms.end()) {
                 raw.type_name = jfl->ours;
             } else {
                 std::vector<std::string_view> all;
-                for (const TermClass& t : kTermClasses) all.push_back(t.name);
+                for (const FuzzyliteTerm& t : kFuzzyliteTerms) all.push_back(t.name);
                 fail(first, "unknown term type " + first.shown() + " (expected a number, a point list '(x, y) ...', "
                             "or one of fuzzylite's: " + join(all) + ")");
             }
@@ -713,7 +684,7 @@ private:
             }
             if (!contains(term_type_names(), raw.type_name)) {
                 std::vector<std::string_view> supported;
-                for (const TermClass& t : kTermClasses) {
+                for (const FuzzyliteTerm& t : kFuzzyliteTerms) {
                     if (contains(term_type_names(), t.name)) supported.push_back(t.name);
                 }
                 fail(first, "term type '" + raw.type_name + "' is not supported yet (supported: " + join(supported) + ")");
@@ -725,7 +696,7 @@ private:
                 raw.parameters.push_back(parameter);
             }
             if (!raw.parameters.empty()) raw.first_column = raw.parameters.front().column;
-            if (jfl != kJflTerms.end() && fuzzylite == kTermClasses.end()) {
+            if (jfl != kJflTerms.end() && fuzzylite == kFuzzyliteTerms.end()) {
                 if (raw.parameters.size() != jfl->count) {
                     fail(first, std::string(jfl->name) + " expects " + std::to_string(jfl->count) + " parameters, got " +
                                     std::to_string(raw.parameters.size()));
@@ -821,8 +792,8 @@ private:
         }
         std::vector<double> values;
         for (const Token& parameter : raw.parameters) values.push_back(number_of(parameter));
-        const auto fuzzylite = std::find_if(kTermClasses.begin(), kTermClasses.end(),
-                                            [&](const TermClass& t) { return t.name == raw.type_name; });
+        const auto fuzzylite = std::find_if(kFuzzyliteTerms.begin(), kFuzzyliteTerms.end(),
+                                            [&](const FuzzyliteTerm& t) { return t.name == raw.type_name; });
         double height = 1.0;
         const std::string& name = raw.type_name;
         if (name == "Constant") {
