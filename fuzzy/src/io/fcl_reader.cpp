@@ -24,6 +24,7 @@
 #include "fuzzy/norm.hpp"
 #include "fuzzy/term.hpp"
 #include "io/fuzzylite_names.hpp"
+#include "io/text_file.hpp"
 
 namespace fuzzy {
 namespace {
@@ -361,7 +362,7 @@ public:
         return build();
     }
 
-    [[nodiscard]] const std::vector<std::pair<std::string, std::string>>& locations() const { return locations_; }
+    [[nodiscard]] const detail::SourceLocations& locations() const { return locations_; }
 
 private:
     [[noreturn]] void fail(const Token& at, const std::string& detail) const { lexer_.fail(at.line, at.column, detail); }
@@ -1072,22 +1073,6 @@ private:
     std::vector<std::pair<std::string, std::string>> locations_;
 };
 
-/// The "line:column" registered for the longest prefix of `pointer`, if any.
-std::optional<std::string> line_of(const std::vector<std::pair<std::string, std::string>>& locations,
-                                   const std::string& pointer) {
-    std::optional<std::string> best;
-    std::size_t best_length = 0;
-    for (const auto& [prefix, location] : locations) {
-        const bool matches = pointer == prefix || (pointer.size() > prefix.size() &&
-                                                   pointer.compare(0, prefix.size(), prefix) == 0 &&
-                                                   pointer[prefix.size()] == '/');
-        if (matches && (!best || prefix.size() > best_length)) {
-            best = location;
-            best_length = prefix.size();
-        }
-    }
-    return best;
-}
 
 }  // namespace
 
@@ -1096,24 +1081,11 @@ EngineDefinition read_fcl(std::string_view text, std::string_view source) { retu
 Engine load_fcl_from_string(std::string_view text, std::string_view source) {
     Reader reader(text, source);
     EngineDefinition definition = reader.read();
-    try {
-        return Engine(std::move(definition));
-    } catch (const Error& error) {
-        // The Engine validates with JSON pointers; say which FCL line that was instead.
-        if (error.location().empty() || error.location().front() != '/') throw;
-        const std::optional<std::string> location = line_of(reader.locations(), error.location());
-        if (!location) throw;
-        throw Error(error.source(), *location, error.detail());
-    }
+    return detail::compile_with_locations(std::move(definition), reader.locations());
 }
 
 Engine load_fcl(const std::filesystem::path& path) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) throw Error(path.string(), "", "cannot open file");
-    std::ostringstream text;
-    text << file.rdbuf();
-    if (file.bad()) throw Error(path.string(), "", "cannot read file");
-    return load_fcl_from_string(text.str(), path.string());
+    return load_fcl_from_string(detail::read_text_file(path), path.string());
 }
 
 }  // namespace fuzzy

@@ -22,6 +22,7 @@
 #include "fuzzy/norm.hpp"
 #include "fuzzy/term.hpp"
 #include "io/fis_names.hpp"
+#include "io/text_file.hpp"
 
 namespace fuzzy {
 namespace {
@@ -748,12 +749,7 @@ Engine load_fis_from_string(std::string_view text, std::string_view source, cons
 }
 
 Engine load_fis(const std::filesystem::path& path, const FisOptions& options) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) throw Error(path.string(), "", "cannot open file");
-    std::ostringstream text;
-    text << file.rdbuf();
-    if (file.bad()) throw Error(path.string(), "", "cannot read file");
-    return load_fis_from_string(text.str(), path.string(), options);
+    return load_fis_from_string(detail::read_text_file(path), path.string(), options);
 }
 
 }  // namespace fuzzy

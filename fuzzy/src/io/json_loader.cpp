@@ -13,6 +13,7 @@
 
 #include "fuzzy/term/constant.hpp"
 #include "io/json_reader.hpp"
+#include "io/text_file.hpp"
 
 namespace fuzzy {
 namespace {
@@ -440,12 +441,7 @@ Engine load_engine_from_string(std::string_view json, std::string_view source_na
 }
 
 Engine load_engine(const std::filesystem::path& path) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) throw Error(path.string(), "", "cannot open file");
-    std::ostringstream text;
-    text << file.rdbuf();
-    if (file.bad()) throw Error(path.string(), "", "cannot read file");
-    return load_engine_from_string(text.str(), path.string());
+    return load_engine_from_string(detail::read_text_file(path), path.string());
 }
 
 }  // namespace fuzzy
