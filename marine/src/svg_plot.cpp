@@ -6,9 +6,15 @@
 #include <limits>
 #include <sstream>
 
+#include "svg_text.hpp"
+
 namespace marine {
 
 namespace {
+
+using detail::escape;
+using detail::fmt;
+using detail::nice_step;
 
 struct Box {
     double x0 = std::numeric_limits<double>::infinity();
@@ -51,36 +57,6 @@ const char* const kRunColours[] = {"#1f4e9c", "#2a7fd4", "#17a2b8", "#28a745", "
                                    "#c9a400", "#e07b00", "#d9480f", "#c2255c", "#862e9c",
                                    "#5f3dc4"};
 const char* const kObstacleColours[] = {"#d62728", "#9467bd", "#8c564b", "#e377c2"};
-
-double nice_step(double span, int target) {
-    const double raw = span / target;
-    const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-    for (double m : {1.0, 2.0, 5.0, 10.0}) {
-        if (m * mag >= raw) return m * mag;
-    }
-    return 10.0 * mag;
-}
-
-std::string fmt(double v, int precision = 2) {
-    if (std::abs(v) < 0.5 * std::pow(10.0, -precision)) v = 0.0;  // no "-0" labels
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(precision) << v;
-    return s.str();
-}
-
-std::string escape(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '&': out += "&amp;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
 
 class Writer {
 public:

@@ -7,40 +7,15 @@
 
 #include "marine/angles.hpp"
 #include "marine/svg_plot.hpp"
+#include "svg_text.hpp"
 
 namespace marine {
 
 namespace {
 
-std::string fmt(double v, int precision = 2) {
-    if (std::abs(v) < 0.5 * std::pow(10.0, -precision)) v = 0.0;  // no "-0" labels
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(precision) << v;
-    return s.str();
-}
-
-std::string escape(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '&': out += "&amp;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
-
-double nice_step(double span, int target) {
-    const double raw = std::max(span, 1e-9) / target;
-    const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-    for (double m : {1.0, 2.0, 5.0, 10.0}) {
-        if (m * mag >= raw) return m * mag;
-    }
-    return 10.0 * mag;
-}
+using detail::escape;
+using detail::fmt;
+using detail::nice_step;
 
 struct Series {
     const char* name;
