@@ -35,6 +35,7 @@ add_test(NAME fuzzy_tutorial_installed_build
     -DTUTORIAL_DIR=${PROJECT_SOURCE_DIR}/examples/tutorial
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX=${CMAKE_CXX_COMPILER}
+    "-DSANITIZE=${FUZZY_SANITIZE}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/build_installed_tutorial.cmake)
 set_tests_properties(fuzzy_tutorial_installed_build PROPERTIES
   FIXTURES_SETUP fuzzy_tutorial_installed TIMEOUT 300 LABELS "packaging")
