@@ -105,6 +105,7 @@ const Example kExamples[] = {
     {"takagi-sugeno/octave/cubic_approximator", 1e-7, "9-decimal .fld; slope of x^3 up to 75 (+ blending)", nullptr},
     {"takagi-sugeno/octave/heart_disease_risk", 2e-9, "9-decimal .fld; slopes ~0.5 per input", nullptr},
     {"takagi-sugeno/octave/linear_tip_calculator", 1e-8, "9-decimal .fld; tip slope up to ~1.25 per input", nullptr},
+    {"tsukamoto/tsukamoto", 1e-9, "9-decimal .fld; Tsukamoto (COGS over monotonic terms), slopes < 1", nullptr},
     {"mamdani/AllTerms", 5e-3, "FCL has no resolution: Centroid 100, the .fld's 200 (fuzzylite on the FCL: 4.7e-03)", nullptr},
     {"mamdani/octave/investment_portfolio", 1e-3, "FCL has no resolution: Centroid 100, the .fld's 200 (fuzzylite on the FCL: 9.1e-04)", nullptr},
     // Unsupported, as in FLL: the table stays honest by asserting the exact error.
@@ -114,7 +115,6 @@ const Example kExamples[] = {
     {"takagi-sugeno/approximation", -1, "52:25", "column 6: expected a variable (known: x, inputX; constants: pi, e), found 'outputFx'"},
     {"takagi-sugeno/octave/sugeno_tip_calculator", -1, "57:104",
      "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on"},
-    {"tsukamoto/tsukamoto", -1, "28:12", "COGS on term 'b' (Ramp, line 25) means Tsukamoto inference"},
 };
 
 #ifdef FUZZY_FCL_EXAMPLES_DIR
@@ -430,7 +430,7 @@ TEST_CASE("fcl: malformed files give errors naming line:column", "[fcl][errors]"
         {14, "  ENABLED : FALSE;", "14:13", "disabled variables (ENABLED : FALSE) are not supported yet; remove the variable or enable it"},
         {14, "  RANGE := (0 .. 2);", "14:3", "'RANGE' given twice (first at line 12)"},
         {21, "  METHOD : MIDDLE;", "21:12", "unknown defuzzification METHOD 'MIDDLE' (expected one of: COG, COA, MM, LM, RM, COGS, COGSS, or fuzzylite's class names)"},
-        {21, "  METHOD : COGS;", "21:12", "COGS on term 'low' (Triangle, line 19) means Tsukamoto inference, which is not supported yet (supported: Takagi-Sugeno, with Constant, Linear or Function terms)"},
+        {21, "  METHOD : COGS;", "21:12", "COGS on term 'low' (Triangle, line 19) means Tsukamoto inference, which needs monotonic terms (Concave, Ramp, Sigmoid, SShape, ZShape) (an output's terms cannot mix the two)"},
         {21, "", "17:1", "output 'y' needs a METHOD (e.g. 'METHOD : COG;' or 'METHOD : COGS;')"},
         {22, "  ACCU : MAXIMAL;", "22:10", "unknown s-norm 'MAXIMAL' after ACCU (expected one of: MAX, ASUM, PROBOR, BSUM, DSUM, ESUM, HSUM, NMAX, NSUM, SUM, or fuzzylite's class names)"},
         {22, "", "21:12", "output 'y' uses COG, which needs an aggregation: add 'ACCU : MAX;' (or another s-norm) to its DEFUZZIFY block"},

@@ -532,3 +532,144 @@ TEST_CASE("chained engines and lock-previous survive JSON and FLL round trips; e
         }
     }
 }
+
+namespace {
+
+// fuzzylite's own Tsukamoto example: Ramp, Sigmoid, SShape/ZShape and Concave outputs, all
+// WeightedAverage Automatic over monotonic terms.
+std::string tsukamoto_example() {
+    std::ifstream in(std::string(FUZZY_FLL_EXAMPLES_DIR) + "/tsukamoto/tsukamoto.fll");
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+std::unique_ptr<fl::Term> fuzzylite_term(const std::string& type, double a, double b, double height) {
+    if (type == "Ramp") return std::make_unique<fl::Ramp>("t", a, b, height);
+    if (type == "Sigmoid") return std::make_unique<fl::Sigmoid>("t", a, b, height);
+    if (type == "SShape") return std::make_unique<fl::SShape>("t", a, b, height);
+    if (type == "ZShape") return std::make_unique<fl::ZShape>("t", a, b, height);
+    return std::make_unique<fl::Concave>("t", a, b, height);
+}
+
+}  // namespace
+
+TEST_CASE("Tsukamoto inverses of the monotonic terms are fuzzylite's", "[engine][tsukamoto][fuzzylite]") {
+    struct Case {
+        const char* type;
+        double a, b, height;
+    };
+    // Rising, falling, flat (a slope-0 Sigmoid; flat Ramp/SShape/ZShape are refused) and
+    // scaled shapes of every monotonic term, at degrees 0, 1, beyond, and within 1e-6 of 0 and 1.
+    const Case cases[] = {
+        {"Ramp", 0.0, 0.25, 1.0},   {"Ramp", 0.6, 0.4, 1.0},     {"Ramp", 0.0, 1.0, 0.5},
+        {"Sigmoid", 0.5, -30.0, 1.0}, {"Sigmoid", 0.13, 30.0, 1.0}, {"Sigmoid", 0.5, 0.0, 1.0}, {"Sigmoid", 0.4, 8.0, 0.7},
+        {"SShape", 0.0, 0.25, 1.0}, {"SShape", 0.2, 0.9, 0.6},
+        {"ZShape", 0.3, 0.6, 1.0},  {"ZShape", 0.1, 0.8, 0.6},
+        {"Concave", 0.5, 0.4, 1.0}, {"Concave", 0.24, 0.25, 1.0}, {"Concave", 0.9, 1.0, 1.0}, {"Concave", 0.3, 0.7, 0.8},
+    };
+    std::vector<double> degrees = {0.0, 1e-9, 5e-7, 2e-6, 1.0 - 5e-7, 1.0 - 2e-6, 1.0, 1.2, -0.1};
+    for (int i = 1; i < 40; ++i) degrees.push_back(i / 40.0);
+    for (const Case& c : cases) {
+        const std::vector<double> parameters = {c.a, c.b};
+        const auto ours = fuzzy::make_term(c.type, parameters, c.height);
+        const auto theirs = fuzzylite_term(c.type, c.a, c.b, c.height);
+        CHECK(ours->is_monotonic());
+        CHECK(theirs->isMonotonic());
+        for (double degree : degrees) {
+            const double expected = theirs->tsukamoto(degree, 0.02, 1.0);
+            const double actual = ours->tsukamoto(degree, 0.02, 1.0);
+            INFO(c.type << " " << c.a << " " << c.b << " height " << c.height << " degree " << degree
+                        << ": fuzzylite " << expected << ", ours " << actual);
+            CHECK(std::isnan(expected) == std::isnan(actual));
+            if (!std::isnan(expected)) CHECK((expected == actual || std::abs(expected - actual) <= 1e-12));
+        }
+    }
+    const std::vector<double> triangle = {0.0, 0.5, 1.0};
+    CHECK_FALSE(fuzzy::make_term("Triangle", triangle)->is_monotonic());
+    CHECK(std::isnan(fuzzy::make_term("Triangle", triangle)->tsukamoto(0.5, 0.0, 1.0)));
+}
+
+TEST_CASE("Tsukamoto engines match fuzzylite", "[engine][tsukamoto][fuzzylite]") {
+    const std::string example = tsukamoto_example();
+    REQUIRE(example.find("WeightedAverage Automatic") != std::string::npos);
+    const std::vector<std::string> variants = {
+        example,
+        replace_all(example, "WeightedAverage Automatic", "WeightedAverage Tsukamoto"),
+        replace_all(example, "WeightedAverage Automatic", "WeightedSum Tsukamoto"),
+        // Hedges and rule weights change the degree each term is inverted at.
+        replace_all(replace_all(example, "Concaves is a\n", "Concaves is very a\n"), "Concaves is c\n",
+                    "Concaves is somewhat c with 0.6\n"),
+    };
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        DYNAMIC_SECTION("variant " << v) {
+            const Comparison c = compare_with_fuzzylite(variants[v], grid_1d(-10, 10, 1000));
+            CHECK(c.nan_mismatches == 0);
+            CHECK(c.max_difference <= 1e-12);
+        }
+    }
+}
+
+TEST_CASE("Tsukamoto engine types, explain and round trips", "[engine][tsukamoto][type][fuzzylite]") {
+    const auto fuzzylite_type = [](const std::string& fll) {
+        std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromString(fll));
+        std::string name;
+        engine->type(&name);
+        return name;
+    };
+    const std::string example = tsukamoto_example();
+    CHECK(fuzzylite_type(example) == "Tsukamoto");
+    const fuzzy::Engine engine = fuzzy::load_fll_from_string(example);
+    CHECK(engine.type() == fuzzy::EngineType::tsukamoto);
+    CHECK(fuzzy::to_string(engine.type()) == "Tsukamoto");
+
+    // A Takagi-Sugeno output beside the Tsukamoto ones: fuzzylite calls it InverseTsukamoto.
+    const std::string mixed = replace_all(example, "OutputVariable: Concaves",
+                                          "OutputVariable: k\n  range: 0 1\n  defuzzifier: WeightedAverage Automatic\n"
+                                          "  term: c Constant 0.7\nOutputVariable: Concaves");
+    const std::string mixed_rules = replace_all(mixed, "Concaves is c", "Concaves is c and k is c");
+    CHECK(fuzzylite_type(mixed_rules) == "Inverse Tsukamoto");
+    CHECK(fuzzy::to_string(fuzzy::load_fll_from_string(mixed_rules).type()) == "Inverse Tsukamoto");
+    const Comparison c = compare_with_fuzzylite(mixed_rules, grid_1d(-10, 10, 200));
+    CHECK(c.nan_mismatches == 0);
+    CHECK(c.max_difference <= 1e-12);
+
+    // FLL and JSON keep the mode; the reloaded engines answer the same.
+    const std::string fll = fuzzy::to_fll(engine);
+    CHECK(fuzzylite_type(fll) == "Tsukamoto");
+    const fuzzy::Engine from_fll = fuzzy::load_fll_from_string(fll);
+    const std::string json = fuzzy::to_json(engine);
+    CHECK(json.find("\"mode\": \"Tsukamoto\"") != std::string::npos);
+    const fuzzy::Engine from_json = fuzzy::load_engine_from_string(json);
+    CHECK(from_json.type() == fuzzy::EngineType::tsukamoto);
+    for (double x = -10.0; x <= 10.0; x += 0.37) {
+        const std::vector<double> in = {x};
+        const std::vector<double> a = engine.evaluate(in);
+        const std::vector<double> b = from_fll.evaluate(in);
+        const std::vector<double> d = from_json.evaluate(in);
+        for (std::size_t o = 0; o < 4; ++o) {
+            CHECK(a[o] == b[o]);
+            CHECK(a[o] == d[o]);
+        }
+    }
+    // explain reports each rule's Tsukamoto value z and its share of the output.
+    const std::vector<double> in = {-2.0};
+    const auto explanation = engine.explain(in);
+    double share = 0.0;
+    for (const auto& fired : explanation.fired) {
+        for (const auto& contribution : fired.contributions) {
+            if (contribution.output == 0) share += contribution.share;
+        }
+    }
+    CHECK(std::abs(share - engine.evaluate(in)[0]) <= 1e-12);
+
+    // Non-monotonic terms cannot be inverted: refused with the line and column.
+    const std::string triangle = replace_all(example, "term: b Ramp 0.600 0.400", "term: b Triangle 0.3 0.5 0.7");
+    try {
+        (void)fuzzy::load_fll_from_string(triangle);
+        FAIL("expected an error");
+    } catch (const fuzzy::Error& error) {
+        CHECK(error.location() == "14:32");
+        CHECK(std::string(error.what()).find("needs monotonic terms") != std::string::npos);
+    }
+}

@@ -72,14 +72,13 @@ const Example kExamples[] = {
     {"takagi-sugeno/octave/cubic_approximator", 1e-7, "9-decimal .fld; slope of x^3 up to 75 (+ blending)", nullptr},
     {"takagi-sugeno/octave/heart_disease_risk", 2e-9, "9-decimal .fld; slopes ~0.5 per input", nullptr},
     {"takagi-sugeno/octave/linear_tip_calculator", 1e-8, "9-decimal .fld; tip slope up to ~1.25 per input", nullptr},
+    {"tsukamoto/tsukamoto", 1e-9, "9-decimal .fld; Tsukamoto (WeightedAverage Automatic over monotonic terms), slopes < 1", nullptr},
     // Unsupported: features the library does not have yet. The table stays honest by
     // asserting the exact error our reader gives.
     // lock-previous and the Function sin(inputX)/inputX load; diffFx's Function reads outputs.
     {"takagi-sugeno/approximation", -1, "49:28", "'outputFx' is an output variable: a Function reading outputs (a chained"},
     {"takagi-sugeno/octave/sugeno_tip_calculator", -1, "53:101",
      "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on"},
-    {"tsukamoto/tsukamoto", -1, "14:32",
-     "WeightedAverage Automatic means Tsukamoto inference for term 'b' (Ramp, line 17), which is not supported yet"},
 };
 
 #ifdef FUZZY_FLL_EXAMPLES_DIR
@@ -377,7 +376,7 @@ TEST_CASE("fll: malformed files give errors naming the line", "[fll][errors]") {
         {13, "  defuzzifier: Centroid 0", "13:25", "expected a positive integer resolution after Centroid, got '0'"},
         {13, "  defuzzifier: Middle", "13:16", "unknown defuzzifier 'Middle' (known: Centroid, Bisector, MeanOfMaximum, SmallestOfMaximum, LargestOfMaximum, WeightedAverage, WeightedSum)"},
         {13, "  defuzzifier: none", "line 13", "output 'y' needs a defuzzifier (e.g. 'defuzzifier: Centroid 100' or 'defuzzifier: WeightedAverage TakagiSugeno')"},
-        {13, "  defuzzifier: WeightedAverage Tsukamoto", "13:32", "Tsukamoto inference is not supported yet (supported: TakagiSugeno)"},
+        {13, "  defuzzifier: WeightedAverage Tsukamoto", "13:32", "WeightedAverage Tsukamoto means Tsukamoto inference for term 'low' (Triangle, line 16), which needs monotonic terms (Concave, Ramp, Sigmoid, SShape, ZShape)"},
         {14, "  default: none", "14:12", "expected a number for 'default' (a number or nan), got 'none'"},
         {19, "  enabled: false", "19:12", "disabled rule blocks (enabled: false) are not supported yet; remove the block or enable it"},
         {20, "  conjunction: HamacherProd", "20:16", "unknown t-norm 'HamacherProd' for 'conjunction' (fuzzylite's t-norms: Minimum, AlgebraicProduct, BoundedDifference, DrasticProduct, EinsteinProduct, HamacherProduct, NilpotentMinimum, or none)"},
@@ -388,7 +387,7 @@ TEST_CASE("fll: malformed files give errors naming the line", "[fll][errors]") {
         {2, "InputVariable: x extra", "2:18", "expected one variable name after 'InputVariable:', got 'x extra'"},
         {2, "InputVariable: 2x", "2:16", "expected a variable name made of letters, digits and '_' (not starting with a digit), got '2x'"},
         {8, "OutputVariable: x", "8:17", "duplicate variable name 'x' (first at line 2)"},
-        {13, "  defuzzifier: WeightedAverage", "13:16", "WeightedAverage Automatic means Tsukamoto inference for term 'low' (Triangle, line 16), which is not supported yet (supported: TakagiSugeno, with Constant, Linear or Function terms)"},
+        {13, "  defuzzifier: WeightedAverage", "13:16", "WeightedAverage Automatic means Tsukamoto inference for term 'low' (Triangle, line 16), which needs monotonic terms (Concave, Ramp, Sigmoid, SShape, ZShape); Takagi-Sugeno needs Constant, Linear or Function terms"},
         {1, "description: first", "1:1", "expected 'Engine: NAME' before the engine's description"},
     };
     for (const Case& c : cases) {

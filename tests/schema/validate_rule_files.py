@@ -166,6 +166,13 @@ VALID = {
         "cells": [[-1.5, 2], [None, "c_2"]]})),
     "rules_and_table_in_one_block": edit(TABLE, lambda d: (
         d["rule_blocks"][0].update({"rules": []}))),
+    "tsukamoto": edit(BASE, lambda d: (
+        d.update({"type": "tsukamoto"}),
+        d["outputs"][0].update({"defuzzifier": {"type": "WeightedAverage", "mode": "Tsukamoto"},
+                                "terms": [term(n, k, p) for n, k, p in (
+                                    ("a", "Ramp", [0, 1]), ("s", "Sigmoid", [0.5, 10]), ("ss", "SShape", [0, 1]),
+                                    ("z", "ZShape", [0, 1]), ("c", "Concave", [0.5, 1]))]}))),
+    "takagi_sugeno_mode": edit(TABLE, set_in(["outputs", 0, "defuzzifier"], {"type": "WeightedSum", "mode": "TakagiSugeno"})),
     "hybrid": edit(BASE, lambda d: (
         d.update({"type": "hybrid"}),
         d["outputs"].append({"name": "z", "range": [0, 1], "defuzzifier": "WeightedAverage",
@@ -208,6 +215,9 @@ INVALID = {
     "reserved_term_name": edit(BASE, set_in(["inputs", 0, "terms", 1, "name"], "very")),
     "name_starting_with_digit": edit(BASE, set_in(["inputs", 0, "name"], "2x")),
     "unknown_defuzzifier": edit(BASE, set_in(["outputs", 0, "defuzzifier"], "Centroyd")),
+    "tsukamoto_over_triangles": edit(BASE, set_in(["outputs", 0, "defuzzifier"], {"type": "WeightedAverage", "mode": "Tsukamoto"})),
+    "mode_on_centroid": edit(BASE, set_in(["outputs", 0, "defuzzifier"], {"type": "Centroid", "mode": "Tsukamoto"})),
+    "unknown_mode": edit(BASE, set_in(["outputs", 0, "defuzzifier"], {"type": "WeightedAverage", "mode": "Inverse"})),
     "resolution_0": edit(BASE, set_in(["outputs", 0, "defuzzifier"], {"type": "Centroid", "resolution": 0})),
     "resolution_not_integer": edit(BASE, set_in(["outputs", 0, "defuzzifier"], {"type": "Centroid", "resolution": 10.5})),
     "unknown_tnorm": edit(BASE, set_in(["rule_blocks", 0, "conjunction"], "Min")),

@@ -42,16 +42,30 @@ public:
                                            double maximum) const noexcept = 0;
 };
 
-/// A weighted defuzzifier combines (weight, value) pairs of fired Sugeno rules.
+/// How a weighted defuzzifier turns a fired consequent into its crisp value z.
+enum class WeightedMode {
+    /// z is the Sugeno term's value (Constant, Linear, Function).
+    takagi_sugeno,
+    /// z is the x at which the monotonic term reaches the rule's degree (`Term::tsukamoto`).
+    tsukamoto,
+};
+
+/// A weighted defuzzifier combines (weight, value) pairs of fired Sugeno or Tsukamoto rules.
 class WeightedDefuzzifier : public Defuzzifier {
 public:
+    explicit WeightedDefuzzifier(WeightedMode mode = WeightedMode::takagi_sugeno) noexcept : mode_(mode) {}
+    /// Whether consequent values are Sugeno values or Tsukamoto inverses.
+    [[nodiscard]] WeightedMode mode() const noexcept { return mode_; }
     [[nodiscard]] bool is_weighted() const noexcept final { return true; }
     /// Combines sum(w * z) and sum(w) into the crisp value; NaN when nothing fired.
     [[nodiscard]] virtual double combine(double weighted_sum, double weight_sum) const noexcept = 0;
     /// Mamdani-style call: treats each activated term's membership(0) as its value z (exact
-    /// for Constant terms); the engine calls combine() directly instead.
+    /// for Constant terms), or its Tsukamoto inverse; the engine calls combine() directly instead.
     [[nodiscard]] double defuzzify(const FuzzyOutput& output, double minimum,
                                    double maximum) const noexcept override;
+
+private:
+    WeightedMode mode_;
 };
 
 /// Builds a defuzzifier from its rule-file name. `resolution` is used by the integrating

@@ -18,8 +18,10 @@ namespace fuzzy {
 
 /// How the consequents are combined, named as fuzzylite's Engine::type() names it: fuzzy sets
 /// (Mamdani; Larsen when every rule block implies by AlgebraicProduct), crisp values
-/// (Takagi-Sugeno), or both in one engine (hybrid: some outputs of each kind).
-enum class EngineType { mamdani, larsen, takagi_sugeno, hybrid };
+/// (Takagi-Sugeno), monotonic terms inverted at the rules' degrees (Tsukamoto), weighted
+/// outputs in Takagi-Sugeno mode over other terms than Constant/Linear/Function
+/// (InverseTsukamoto, fuzzylite's name for what its inference then reports), or a mix (hybrid).
+enum class EngineType { mamdani, larsen, takagi_sugeno, tsukamoto, inverse_tsukamoto, hybrid };
 
 [[nodiscard]] std::string_view to_string(EngineType type) noexcept;
 
@@ -32,7 +34,8 @@ struct FiredRule {
     struct Contribution {
         std::size_t output = 0;
         std::string term;
-        /// Sugeno: the consequent's crisp value z. Mamdani: the centroid of the implied set.
+        /// Sugeno: the consequent's crisp value z (Tsukamoto: its term's inverse at the
+        /// rule's degree). Mamdani: the centroid of the implied set.
         double value = 0.0;
         /// Sugeno: w * z / sum(w), so the shares add up to the output. Mamdani: the share of
         /// this rule's implied set in the summed area of all implied sets of that output.

@@ -40,6 +40,13 @@ public:
     /// vertices may share x where the function jumps). The function is linear between
     /// consecutive vertices and constant beyond the first and the last. Empty for other terms.
     [[nodiscard]] virtual std::span<const Vertex> vertices() const noexcept { return {}; }
+    /// True for the monotonic terms fuzzylite uses as Tsukamoto consequents (Concave, Ramp,
+    /// Sigmoid, SShape, ZShape).
+    [[nodiscard]] virtual bool is_monotonic() const noexcept { return false; }
+    /// Tsukamoto: the crisp x at which this monotonic term reaches `degree`, with fuzzylite 6's
+    /// formulas (including their handling of degrees 0 and 1 and of flat terms; the output's
+    /// range [minimum, maximum] bounds a Sigmoid). NaN for non-monotonic terms.
+    [[nodiscard]] virtual double tsukamoto(double degree, double minimum, double maximum) const noexcept;
     /// True when the membership function is piecewise linear (exact integration is possible).
     [[nodiscard]] bool is_piecewise_linear() const noexcept { return !vertices().empty(); }
 

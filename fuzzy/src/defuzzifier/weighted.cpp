@@ -4,11 +4,14 @@
 
 namespace fuzzy {
 
-double WeightedDefuzzifier::defuzzify(const FuzzyOutput& output, double, double) const noexcept {
+double WeightedDefuzzifier::defuzzify(const FuzzyOutput& output, double minimum, double maximum) const noexcept {
     double weighted_sum = 0.0;
     double weight_sum = 0.0;
     for (const ActivatedTerm& activated : output.terms) {
-        weighted_sum += activated.degree * activated.term->membership(0.0);
+        const double z = mode_ == WeightedMode::tsukamoto
+                             ? activated.term->tsukamoto(activated.degree, minimum, maximum)
+                             : activated.term->membership(0.0);
+        weighted_sum += activated.degree * z;
         weight_sum += activated.degree;
     }
     return combine(weighted_sum, weight_sum);

@@ -173,8 +173,17 @@ public:
                 fail(pointer + "/default", "default must be a finite number or null (NaN)");
             }
             const bool weighted = output.defuzzifier->is_weighted();
+            const bool tsukamoto =
+                weighted && static_cast<const WeightedDefuzzifier&>(*output.defuzzifier).mode() == WeightedMode::tsukamoto;
             for (std::size_t t = 0; t < output.terms.size(); ++t) {
-                if (output.terms[t].shape->is_sugeno() != weighted) {
+                if (tsukamoto) {
+                    if (!output.terms[t].shape->is_monotonic()) {
+                        fail(pointer + "/terms/" + std::to_string(t),
+                             "term '" + output.terms[t].name + "' is a " +
+                                 std::string(output.terms[t].shape->type_name()) + " but output '" + output.name +
+                                 "' uses Tsukamoto inference, which needs monotonic terms (Concave, Ramp, Sigmoid, SShape, ZShape)");
+                    }
+                } else if (output.terms[t].shape->is_sugeno() != weighted) {
                     fail(pointer + "/terms/" + std::to_string(t),
                          "term '" + output.terms[t].name + "' is a " +
                              std::string(output.terms[t].shape->type_name()) + " but output '" +
@@ -254,7 +263,17 @@ EngineType infer_type(const EngineDefinition& definition) {
         }
         return larsen ? EngineType::larsen : EngineType::mamdani;
     }
-    if (weighted == definition.outputs.size()) return EngineType::takagi_sugeno;
+    if (weighted == definition.outputs.size()) {
+        // fuzzylite's order: Takagi-Sugeno when every output has only Sugeno terms, Tsukamoto
+        // when every output has only monotonic ones, and for a mix of both InverseTsukamoto
+        // (what fuzzylite infers when the Tsukamoto outputs say Automatic, as our FLL does).
+        std::size_t tsukamoto = 0;
+        for (const OutputVariable& output : definition.outputs) {
+            tsukamoto += static_cast<const WeightedDefuzzifier&>(*output.defuzzifier).mode() == WeightedMode::tsukamoto;
+        }
+        if (tsukamoto == 0) return EngineType::takagi_sugeno;
+        return tsukamoto == weighted ? EngineType::tsukamoto : EngineType::inverse_tsukamoto;
+    }
     return EngineType::hybrid;
 }
 
@@ -271,6 +290,8 @@ std::string_view to_string(EngineType type) noexcept {
     switch (type) {
         case EngineType::larsen: return "Larsen";
         case EngineType::takagi_sugeno: return "Takagi-Sugeno";
+        case EngineType::tsukamoto: return "Tsukamoto";
+        case EngineType::inverse_tsukamoto: return "Inverse Tsukamoto";
         case EngineType::hybrid: return "Hybrid";
         case EngineType::mamdani: break;
     }

@@ -125,6 +125,12 @@ double Evaluation::consequent_value(const Plan::Consequent& consequent) const no
     return consequent.is_constant ? consequent.constant : consequent.term->value(workspace.inputs_);
 }
 
+double Evaluation::weighted_value(const Plan::Consequent& consequent, double degree) const noexcept {
+    const Plan::Output& output = plan.outputs[consequent.output];
+    if (output.tsukamoto) return consequent.term->tsukamoto(degree, output.range.min, output.range.max);
+    return consequent_value(consequent);
+}
+
 void Evaluation::fire(const Plan::Block& block, const Plan::CompiledRule& rule,
                       double activation) const noexcept {
     for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
@@ -133,7 +139,7 @@ void Evaluation::fire(const Plan::Block& block, const Plan::CompiledRule& rule,
         if (!(degree > 0.0)) continue;
         const Plan::Output& output = plan.outputs[consequent.output];
         if (output.weighted != nullptr) {
-            workspace.weighted_sums_[consequent.output] += degree * consequent_value(consequent);
+            workspace.weighted_sums_[consequent.output] += degree * weighted_value(consequent, degree);
             workspace.weight_sums_[consequent.output] += degree;
         } else if (output.merge_by_max) {
             double& merged = workspace.term_degrees_[consequent.term_slot];

@@ -57,6 +57,9 @@ struct Evaluation {
     [[nodiscard]] std::span<const ActivatedTerm> activated(std::size_t o) const noexcept;
     /// Sugeno: the consequent value z of one consequent.
     [[nodiscard]] double consequent_value(const Engine::Plan::Consequent& consequent) const noexcept;
+    /// The crisp z of a consequent fired at `degree` on a weighted output: its Sugeno value, or
+    /// for a Tsukamoto output the x at which its term reaches the degree.
+    [[nodiscard]] double weighted_value(const Engine::Plan::Consequent& consequent, double degree) const noexcept;
     /// The degree a consequent is implied at, after its hedges.
     [[nodiscard]] double consequent_degree(const Engine::Plan::Consequent& consequent,
                                            double activation) const noexcept;

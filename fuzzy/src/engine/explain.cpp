@@ -87,7 +87,7 @@ Explanation Engine::explain(std::span<const double> inputs) const {
                 contribution.output = consequent.output;
                 contribution.term = outputs()[consequent.output].terms[consequent.term_slot - output.term_begin].name;
                 if (output.weighted != nullptr) {
-                    contribution.value = evaluation.consequent_value(consequent);
+                    contribution.value = evaluation.weighted_value(consequent, degree);
                     contribution.share = degree * contribution.value;  // divided below
                 } else {
                     const SetMoments m = moments(ActivatedTerm{consequent.term, degree, block.implication}, output.range);

@@ -185,6 +185,7 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         output.aggregation = variable.aggregation;
         output.defuzzifier = variable.defuzzifier.get();
         output.weighted = dynamic_cast<const WeightedDefuzzifier*>(variable.defuzzifier.get());
+        output.tsukamoto = output.weighted != nullptr && output.weighted->mode() == WeightedMode::tsukamoto;
         output.term_begin = plan.output_terms.size();
         for (const NamedTerm& term : variable.terms) plan.output_terms.push_back(term.shape.get());
         output.term_end = plan.output_terms.size();

@@ -26,6 +26,7 @@ struct Engine::Plan {
         SNorm aggregation = SNorm::maximum();
         const Defuzzifier* defuzzifier = nullptr;
         const WeightedDefuzzifier* weighted = nullptr;  // non-null for Sugeno outputs
+        bool tsukamoto = false;  // weighted, with z = term->tsukamoto(degree, range)
         std::size_t term_begin = 0, term_end = 0;       // into output_terms / term_degrees
         // Maximum aggregation with one implication operator: rules that imply the same term
         // can be merged by their highest degree, since every t-norm is monotone.

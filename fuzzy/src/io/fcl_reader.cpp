@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "fuzzy/defuzzifier.hpp"
+#include "fuzzy/defuzzifier/weighted.hpp"
 #include "fuzzy/error.hpp"
 #include "fuzzy/io/fll_reader.hpp"
 #include "fuzzy/norm.hpp"
@@ -882,14 +883,29 @@ private:
         try {
             if (type == "WeightedAverage" || type == "WeightedSum") {
                 // fuzzylite reads COGS as Automatic: Constant, Linear and Function terms are
-                // Takagi-Sugeno, any other term makes the output Tsukamoto, which we lack.
+                // Takagi-Sugeno, any other term makes the output Tsukamoto, which only the
+                // monotonic terms can answer; a mix has no single meaning here.
+                const auto is_sugeno = [](const RawTerm& term) {
+                    return term.type_name == "Constant" || term.type_name == "Linear" || term.type_name == "Function";
+                };
+                const auto is_monotonic = [](const RawTerm& term) {
+                    return term.type_name == "Concave" || term.type_name == "Ramp" || term.type_name == "Sigmoid" ||
+                           term.type_name == "SShape" || term.type_name == "ZShape";
+                };
+                const bool tsukamoto = !variable.terms.empty() && !is_sugeno(variable.terms.front());
                 for (const RawTerm& term : variable.terms) {
-                    if (term.type_name != "Constant" && term.type_name != "Linear" && term.type_name != "Function") {
+                    if (tsukamoto ? !is_monotonic(term) : !is_sugeno(term)) {
                         fail(*variable.method,
                              variable.method->text + " on term '" + term.name.text + "' (" + term.type_name + ", line " +
-                                 std::to_string(term.name.line) + ") means Tsukamoto inference, which is not supported "
-                                 "yet (supported: Takagi-Sugeno, with Constant, Linear or Function terms)");
+                                 std::to_string(term.name.line) + ") means " +
+                                 (tsukamoto ? "Tsukamoto inference, which needs monotonic terms (Concave, Ramp, Sigmoid, SShape, ZShape)"
+                                            : "Takagi-Sugeno inference, which needs Constant, Linear or Function terms") +
+                                 " (an output's terms cannot mix the two)");
                     }
+                }
+                if (tsukamoto) {
+                    if (type == "WeightedSum") return std::make_shared<WeightedSum>(WeightedMode::tsukamoto);
+                    return std::make_shared<WeightedAverage>(WeightedMode::tsukamoto);
                 }
                 return make_defuzzifier(type, 0);
             }

@@ -48,6 +48,10 @@ public:
         const OutputVariable& first = outputs.front();
         const bool sugeno = first.defuzzifier->is_weighted();
         for (const OutputVariable& output : outputs) {
+            if (const auto* weighted = dynamic_cast<const WeightedDefuzzifier*>(output.defuzzifier.get());
+                weighted != nullptr && weighted->mode() == WeightedMode::tsukamoto) {
+                refuse("Tsukamoto output '" + output.name + "': MATLAB's FIS has no Tsukamoto inference");
+            }
             if (output.defuzzifier->is_weighted() != sugeno) {
                 refuse("Mamdani and Sugeno outputs in one engine ('" + first.name + "' and '" + output.name +
                        "'): a FIS has one Type");

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "fuzzy/defuzzifier.hpp"
+#include "fuzzy/defuzzifier/weighted.hpp"
 #include "fuzzy/error.hpp"
 #include "fuzzy/norm.hpp"
 #include "fuzzy/term.hpp"
@@ -672,26 +673,42 @@ private:
             if (contains(kWeightedDefuzzifiers, type)) {
                 const std::string mode = raw.argument ? raw.argument->text : "Automatic";
                 const std::size_t mode_column = raw.argument ? raw.argument->column : raw.type.column;
-                if (mode == "Tsukamoto") {
-                    fail(raw.line, mode_column, "Tsukamoto inference is not supported yet (supported: TakagiSugeno)");
-                }
-                if (mode != "Automatic" && mode != "TakagiSugeno") {
+                if (mode != "Automatic" && mode != "TakagiSugeno" && mode != "Tsukamoto") {
                     fail(raw.line, mode_column,
                          "expected TakagiSugeno, Tsukamoto or Automatic after " + type + ", got '" + mode + "'");
                 }
+                const auto is_sugeno = [](const RawTerm& term) {
+                    return term.type.text == "Constant" || term.type.text == "Linear" || term.type.text == "Function";
+                };
+                const auto is_monotonic = [](const RawTerm& term) {
+                    return term.type.text == "Concave" || term.type.text == "Ramp" || term.type.text == "Sigmoid" ||
+                           term.type.text == "SShape" || term.type.text == "ZShape";
+                };
+                bool tsukamoto = mode == "Tsukamoto";
                 if (mode == "Automatic") {
                     // fuzzylite decides per term: Constant, Linear and Function terms are
-                    // Takagi-Sugeno, any other (monotonic) term makes it Tsukamoto.
-                    for (const RawTerm& term : variable.terms) {
-                        if (term.type.text != "Constant" && term.type.text != "Linear" &&
-                            term.type.text != "Function") {
-                            fail(raw.line, mode_column,
-                                 type + " Automatic means Tsukamoto inference for term '" + term.name.text +
-                                     "' (" + term.type.text + ", line " + std::to_string(term.line) +
-                                     "), which is not supported yet (supported: TakagiSugeno, with "
-                                     "Constant, Linear or Function terms)");
-                        }
+                    // Takagi-Sugeno, any other makes it Tsukamoto, which only monotonic terms
+                    // can answer (the others give NaN); a mix has no single meaning here.
+                    tsukamoto = !variable.terms.empty() && !is_sugeno(variable.terms.front());
+                }
+                for (const RawTerm& term : variable.terms) {
+                    if (tsukamoto && !is_monotonic(term)) {
+                        fail(raw.line, mode_column,
+                             type + " " + mode + " means Tsukamoto inference for term '" + term.name.text + "' (" +
+                                 term.type.text + ", line " + std::to_string(term.line) +
+                                 "), which needs monotonic terms (Concave, Ramp, Sigmoid, SShape, ZShape)" +
+                                 (mode == "Automatic" ? "; Takagi-Sugeno needs Constant, Linear or Function terms" : ""));
                     }
+                    if (mode == "Automatic" && !tsukamoto && !is_sugeno(term)) {
+                        fail(raw.line, mode_column,
+                             type + " " + mode + " means Takagi-Sugeno inference, but term '" + term.name.text + "' (" +
+                                 term.type.text + ", line " + std::to_string(term.line) +
+                                 ") is not a Constant, Linear or Function term (monotonic terms need Tsukamoto)");
+                    }
+                }
+                if (tsukamoto) {
+                    if (type == "WeightedSum") return std::make_shared<WeightedSum>(WeightedMode::tsukamoto);
+                    return std::make_shared<WeightedAverage>(WeightedMode::tsukamoto);
                 }
                 return make_defuzzifier(type, 0);
             }

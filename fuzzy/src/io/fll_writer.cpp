@@ -167,10 +167,12 @@ void write_terms(std::string& out, const std::vector<NamedTerm>& terms, const st
 std::string defuzzifier_line(const Defuzzifier& defuzzifier, const std::string& source) {
     std::string text = fuzzylite_name(defuzzifier.type_name(), kDefuzzifiers, "defuzzifier",
                                       source);
-    if (defuzzifier.is_weighted()) {
-        // Our weighted outputs hold only Constant/Linear consequents; saying so spares
-        // fuzzylite its Automatic guess (which would pick Tsukamoto for monotonic terms).
-        text += " TakagiSugeno";
+    if (const auto* weighted = dynamic_cast<const WeightedDefuzzifier*>(&defuzzifier)) {
+        // Takagi-Sugeno outputs hold only Constant/Linear/Function consequents; saying so
+        // spares fuzzylite its Automatic guess. A Tsukamoto output (only monotonic terms) is
+        // written Automatic, which fuzzylite evaluates the same way and whose engine type it
+        // then infers as we do (InverseTsukamoto when mixed with Takagi-Sugeno outputs).
+        text += weighted->mode() == WeightedMode::tsukamoto ? " Automatic" : " TakagiSugeno";
     } else {
         if (defuzzifier.sampling() == Sampling::endpoints) {
             throw Error(source, "",

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "fuzzy/defuzzifier/weighted.hpp"
 #include "fuzzy/term/constant.hpp"
 #include "io/json_reader.hpp"
 #include "io/text_file.hpp"
@@ -90,7 +91,7 @@ std::shared_ptr<const Defuzzifier> read_defuzzifier(const JsonNode& node) {
     if (node.value().is_string()) {
         return at_node(node, [&] { return make_defuzzifier(node.as_string(), 0); });
     }
-    node.expect_object({"type", "resolution", "sampling"});
+    node.expect_object({"type", "resolution", "sampling", "mode"});
     const int resolution = node.has("resolution") ? node.at("resolution").as_int(1, 10'000'000) : 0;
     Sampling sampling = Sampling::midpoints;
     if (node.has("sampling")) {
@@ -106,7 +107,20 @@ std::shared_ptr<const Defuzzifier> read_defuzzifier(const JsonNode& node) {
         }
     }
     const JsonNode type = node.at("type");
-    return at_node(type, [&] { return make_defuzzifier(type.as_string(), resolution, sampling); });
+    auto defuzzifier = at_node(type, [&] { return make_defuzzifier(type.as_string(), resolution, sampling); });
+    if (node.has("mode")) {
+        const JsonNode mode = node.at("mode");
+        const std::string name = mode.as_string();
+        if (!defuzzifier->is_weighted()) {
+            mode.fail("\"mode\" applies to WeightedAverage and WeightedSum only, not " + type.as_string());
+        }
+        if (name == "Tsukamoto") {
+            if (defuzzifier->type_name() == "WeightedSum") return std::make_shared<WeightedSum>(WeightedMode::tsukamoto);
+            return std::make_shared<WeightedAverage>(WeightedMode::tsukamoto);
+        }
+        if (name != "TakagiSugeno") mode.fail("expected \"TakagiSugeno\" or \"Tsukamoto\", got \"" + name + "\"");
+    }
+    return defuzzifier;
 }
 
 InputVariable read_input(const JsonNode& node, std::span<const std::string> input_names) {
@@ -434,7 +448,7 @@ Engine load_engine_from_string(std::string_view json, std::string_view source_na
         for (char c : declared) declared_lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
         if (declared_lower != normalized) {
             type.fail("declared type '" + declared + "' but the outputs make a " + std::string(actual) +
-                      " engine (expected one of: mamdani, takagi-sugeno, hybrid)");
+                      " engine (expected one of: mamdani, larsen, takagi-sugeno, tsukamoto, inverse tsukamoto, hybrid)");
         }
     }
     return engine;

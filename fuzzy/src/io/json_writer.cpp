@@ -87,6 +87,10 @@ std::string to_json(const Engine& engine) {
         nlohmann::json defuzzifier{{"type", std::string(output.defuzzifier->type_name())}};
         if (output.defuzzifier->resolution() > 0) defuzzifier["resolution"] = output.defuzzifier->resolution();
         if (output.defuzzifier->sampling() == Sampling::endpoints) defuzzifier["sampling"] = "endpoints";
+        if (const auto* weighted = dynamic_cast<const WeightedDefuzzifier*>(output.defuzzifier.get());
+            weighted != nullptr && weighted->mode() == WeightedMode::tsukamoto) {
+            defuzzifier["mode"] = "Tsukamoto";
+        }
         object["defuzzifier"] = std::move(defuzzifier);
         object["terms"] = terms_json(output.terms);
         outputs.push_back(std::move(object));

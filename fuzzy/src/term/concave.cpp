@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "term/fuzzylite_epsilon.hpp"
 #include "term/parameter_check.hpp"
 
 namespace fuzzy {
@@ -28,5 +29,19 @@ double ConcaveTerm::membership(double x) const noexcept {
 }
 
 std::vector<double> ConcaveTerm::parameters() const { return {inflection_, end_}; }
+
+// fuzzylite 6's formula, which evaluates the membership at the degree itself (so it is the
+// identity on much of the term's range), with that membership's comparisons made within
+// fuzzylite's epsilon (a degree within 1e-6 of `end` reads the full height); kept as is to
+// give fuzzylite's numbers.
+double ConcaveTerm::tsukamoto(double degree, double, double) const noexcept {
+    const bool rising = inflection_ < end_ || detail::fuzzylite_equal(inflection_, end_);
+    double mu = height();
+    if (!detail::fuzzylite_equal(degree, end_)) {
+        if (rising && degree < end_) mu = height() * (end_ - inflection_) / (2.0 * end_ - inflection_ - degree);
+        if (!rising && degree > end_) mu = height() * (inflection_ - end_) / (inflection_ - 2.0 * end_ + degree);
+    }
+    return (inflection_ - end_) / mu + 2.0 * end_ - inflection_;
+}
 
 }  // namespace fuzzy

@@ -30,4 +30,10 @@ double RampTerm::membership(double x) const noexcept {
 
 std::vector<double> RampTerm::parameters() const { return {start_, end_}; }
 
+// fuzzylite 6 maps the degree linearly onto [start, end], ignoring the height and not
+// clamping: a degree above 1 extrapolates, and a flat ramp always answers its start.
+double RampTerm::tsukamoto(double degree, double, double) const noexcept {
+    return start_ + degree * (end_ - start_);
+}
+
 }  // namespace fuzzy

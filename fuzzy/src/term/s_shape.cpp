@@ -34,4 +34,13 @@ double SShapeTerm::membership(double x) const noexcept {
 
 std::vector<double> SShapeTerm::parameters() const { return {start_, end_}; }
 
+// fuzzylite 6: the two candidate inverses of the quadratic halves, keeping the one whose
+// membership is nearer the degree (the second when they tie or either is NaN).
+double SShapeTerm::tsukamoto(double degree, double, double) const noexcept {
+    const double span2 = (end_ - start_) * (end_ - start_);
+    const double first = start_ + std::sqrt(0.5 * degree * span2);
+    const double second = end_ + std::sqrt(-0.5 * (degree - 1.0) * span2);
+    return std::abs(degree - membership(first)) < std::abs(degree - membership(second)) ? first : second;
+}
+
 }  // namespace fuzzy

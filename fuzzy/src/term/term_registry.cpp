@@ -28,6 +28,10 @@
 
 namespace fuzzy {
 
+double Term::tsukamoto(double, double, double) const noexcept {
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
 double Term::value(std::span<const double>) const noexcept {
     return std::numeric_limits<double>::quiet_NaN();
 }

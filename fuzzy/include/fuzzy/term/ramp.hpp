@@ -20,6 +20,8 @@ public:
 
     [[nodiscard]] std::string_view type_name() const noexcept override { return "Ramp"; }
     [[nodiscard]] double membership(double x) const noexcept override;
+    [[nodiscard]] bool is_monotonic() const noexcept override { return true; }
+    [[nodiscard]] double tsukamoto(double degree, double minimum, double maximum) const noexcept override;
     [[nodiscard]] std::vector<double> parameters() const override;
     [[nodiscard]] std::span<const Vertex> vertices() const noexcept override { return vertices_; }
     [[nodiscard]] double start() const noexcept { return start_; }

@@ -19,6 +19,8 @@ public:
 
     [[nodiscard]] std::string_view type_name() const noexcept override { return "ZShape"; }
     [[nodiscard]] double membership(double x) const noexcept override;
+    [[nodiscard]] bool is_monotonic() const noexcept override { return true; }
+    [[nodiscard]] double tsukamoto(double degree, double minimum, double maximum) const noexcept override;
     [[nodiscard]] std::vector<double> parameters() const override;
     [[nodiscard]] double start() const noexcept { return start_; }
     [[nodiscard]] double end() const noexcept { return end_; }
