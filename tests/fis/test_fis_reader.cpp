@@ -312,6 +312,9 @@ TEST_CASE("fis: malformed files name the line and column", "[fis][errors]") {
         {variant("MF2='hi'", "MF3='hi'"), "t.fis:18:1: expected MF2, got MF3"},
         {variant("1, 1 (1) : 1", "3, 1 (1) : 1"), "t.fis:27:1: 'x' has 2 MFs, so index 3 refers to no MF"},
         {variant("1, 1 (1) : 1", "1, 2 (1) : 1"), "t.fis:27:4: 'y' has 1 MFs, so index 2 refers to no MF"},
+        // Found by fuzz_fis_reader (UBSan): an index beyond size_t was cast before the range check.
+        {variant("1, 1 (1) : 1", "1e300, 1 (1) : 1"), "t.fis:27:1: expected a term index from 1 (or 0 for none), got 1e+300"},
+        {variant("1, 1 (1) : 1", "-1e30, 1 (1) : 1"), "t.fis:27:1: expected a term index from 1 (or 0 for none), got -1e+30"},
         {variant("1, 1 (1) : 1", "1 1, 1 (1) : 1"), "t.fis:27:1: expected 1 antecedent indices (one per input) before ',', got 2"},
         {variant("1, 1 (1) : 1", "1, 1 (1) : 3"), "t.fis:27:12: expected the connection 1 (and) or 2 (or) after ':'"},
         {variant("1, 1 (1) : 1", "1, 1 (1.5) : 1"), "t.fis:27:7: expected a rule weight in [0, 1]"},

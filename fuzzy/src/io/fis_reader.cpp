@@ -681,10 +681,11 @@ private:
         const bool negated = code < 0.0;
         const double magnitude = std::fabs(code);
         const double whole = std::trunc(magnitude);
-        const std::size_t index = static_cast<std::size_t>(whole);
+        // Checked before the cast: converting NaN or a value beyond size_t is undefined.
+        if (!(whole >= 1.0 && whole <= 1e9)) fail(where, "expected a term index from 1 (or 0 for none), got " + format(code));
+        const auto index = static_cast<std::size_t>(whole);
         // Octave's get_mf_index_and_hedge: round(100 * fraction) / 10.
         const double hedge = std::round(100.0 * (magnitude - whole)) / 10.0;
-        if (index == 0 || whole > 1e9) fail(where, "expected a term index from 1 (or 0 for none), got " + format(code));
         if (index > terms.size()) {
             fail(where, "'" + variable + "' has " + std::to_string(terms.size()) + " MFs, so index " + std::to_string(index) +
                             " refers to no MF");
