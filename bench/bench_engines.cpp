@@ -395,8 +395,11 @@ int main(int argc, char** argv) {
     std::vector<std::unique_ptr<Case>> cases;
     cases.push_back(std::make_unique<Case>(
         load_case("BM_CollisionAvoidance210", "collision_avoidance_paper.json", 1e-6)));
-    cases.push_back(
-        std::make_unique<Case>(load_case("BM_TrackKeeping3", "track_keeping.json", 1e-6)));
+    // The shipped track-keeping base integrates exactly; this pair samples 1000 midpoints on
+    // both sides (fuzzy::kDefaultResolution, what our FLL writer gives fuzzylite), so that both
+    // run the same computation.
+    cases.push_back(std::make_unique<Case>(load_case("BM_TrackKeeping3", "track_keeping.json", 1e-6,
+                                                     fuzzy::kDefaultResolution, fuzzy::kDefaultResolution)));
     // Exact centroid (ours, no sampling) against fuzzylite's Centroid at its default
     // resolution: different computations, so no output check; the errors of both against a
     // 10^6-sample reference are printed instead.

@@ -252,6 +252,13 @@ TEST_CASE("Explanations list the fired rules and shares that add up", "[engine][
     REQUIRE(m.fired.size() == 2);
     CHECK(m.fired[0].activation == Approx(0.5));
     CHECK(m.fired[0].contributions[0].term == "B");
+    // By hand: B = Triangle(0.5, 1, 1) clipped at 0.5 is a ramp over [0.5, 0.75] (area 1/16,
+    // centroid 2/3) and a block over [0.75, 1] (area 1/8, centroid 7/8): centroid 29/36 of
+    // area 3/16; M = Triangle(0, 0.5, 1) clipped at 0.5 has area 3/8, so B's share is 1/3.
+    // The output integrates exactly, so the explanation must too (it sampled 1000 points).
+    CHECK(m.fired[0].contributions[0].value == Approx(29.0 / 36.0).margin(1e-12));
+    CHECK(m.fired[0].contributions[0].share == Approx(1.0 / 3.0).margin(1e-12));
+    CHECK(m.outputs[0] == Approx(47.0 / 84.0).margin(1e-12));
 }
 
 TEST_CASE("A loaded engine evaluates from many threads at once", "[engine][threads]") {

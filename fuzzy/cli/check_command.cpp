@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli_common.hpp"
+#include "fuzzy/defuzzifier/integral.hpp"
 #include "fuzzy/engine.hpp"
 
 namespace fuzzy::cli {
@@ -32,6 +33,10 @@ std::string describe_defuzzifier(const OutputVariable& output) {
     std::string text(output.defuzzifier->type_name());
     if (output.defuzzifier->resolution() > 0) {
         text.append(cat({" (resolution ", std::to_string(output.defuzzifier->resolution()), ")"}));
+    } else if (const auto* integral = dynamic_cast<const IntegralDefuzzifier*>(output.defuzzifier.get());
+               integral != nullptr && integral->exact()) {
+        // Say so: "Centroid" alone reads as fuzzylite's default of 100 samples to its users.
+        text.append(" (exact)");
     }
     return text;
 }

@@ -122,6 +122,10 @@ SimulationResult simulate(const Scenario& sc, const RuleEngines& engines) {
         result.samples.push_back(s);
     };
 
+    // One allocation instead of a doubling series: in a sweep every run would otherwise
+    // hand its grown buffers back to the allocator, whose trimming (madvise) cost more than
+    // the navigation itself on two threads.
+    result.samples.reserve(static_cast<std::size_t>(steps / std::max(1, sc.outer_every)) + 2);
     track_distances(0.0);
     double t = 0.0;
     long long k = 0;

@@ -66,8 +66,7 @@ TEST_CASE("cli: check prints the engine summary", "[cli][check]") {
     CHECK(contains(out, "    Middle: Triangle 0 2.5 5\n"));
     CHECK(contains(out, "    Far: Ramp 2.5 5\n"));
     CHECK(contains(out, "outputs: 2\n"));
-    CHECK(contains(out, "  alpha [0, 1], aggregation Maximum, defuzzifier Centroid (resolution 1000), "
-                        "default nan, 3 terms\n"));
+    CHECK(contains(out, "  alpha [0, 1], aggregation Maximum, defuzzifier Centroid (exact), default nan, 3 terms\n"));
     CHECK(contains(out, "    B: Triangle 0.5 1 1\n"));
     CHECK(contains(out, "  eq6: 3 rules, conjunction Minimum, disjunction Maximum, implication Minimum\n"));
     CHECK(contains(out, "ok: 1 inputs, 2 outputs, 3 rules\n"));
@@ -179,8 +178,9 @@ TEST_CASE("cli: explain lists the fired rules", "[cli][explain]") {
         CHECK(contains(out, "fired rules: 1 of 3\n"));
         CHECK(contains(out, "  eq6 rule 1: if d is Near then alpha is B and beta is S\n"));
         CHECK(contains(out, "    activation 1\n"));
-        CHECK(contains(out, "    alpha is B: value 0.833333"));
-        CHECK(contains(out, "    beta is S: value 0.166667"));
+        // Exactly 5/6 and 1/6: the output integrates exactly, and so does the explanation.
+        CHECK(contains(out, "    alpha is B: value 0.833333333, share 1\n"));
+        CHECK(contains(out, "    beta is S: value 0.166666667, share 1\n"));
         CHECK(contains(out, "outputs:\n  alpha = 0.833333"));
         CHECK_FALSE(contains(out, "rule 2:"));
     }

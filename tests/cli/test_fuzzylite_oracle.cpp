@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "fuzzy/defuzzifier.hpp"
 #include "fuzzy/engine.hpp"
 #include "fuzzy/io/fll_writer.hpp"
 #include "fuzzy/io/json_loader.hpp"
@@ -181,8 +183,37 @@ TEST_CASE("oracle: the Takagi-Sugeno collision-avoidance base agrees with fuzzyl
     CHECK(near.max_difference <= 1e-3);
 }
 
+namespace {
+
+/// The rule file with every integrating defuzzifier sampling `resolution` midpoints.
+fuzzy::Engine sampled_copy(const std::filesystem::path& path, int resolution) {
+    fuzzy::EngineDefinition definition =
+        fuzzy::read_engine_definition(fuzzy::test::read_file(path), path.string());
+    for (fuzzy::OutputVariable& output : definition.outputs) {
+        if (!output.defuzzifier->is_weighted()) {
+            output.defuzzifier = fuzzy::make_defuzzifier(output.defuzzifier->type_name(), resolution);
+        }
+    }
+    return fuzzy::Engine(std::move(definition));
+}
+
+}  // namespace
+
 TEST_CASE("oracle: the Mamdani track-keeping base agrees with fuzzylite", "[oracle][fll][mamdani]") {
-    const fuzzy::Engine engine = fuzzy::load_engine(std::string(FUZZY_RULES_DIR) + "/track_keeping.json");
+    const std::filesystem::path path = std::string(FUZZY_RULES_DIR) + "/track_keeping.json";
+    // The shipped file integrates exactly; fuzzylite only samples (our FLL writer gives it
+    // kDefaultResolution = 1000 midpoints), so the two differ by fuzzylite's sampling error.
+    const fuzzy::Engine shipped = fuzzy::load_engine(path);
+    REQUIRE(shipped.outputs()[0].defuzzifier->resolution() == 0);
+    const Comparison exact = compare_with_fuzzylite(shipped, sample_inputs(shipped, kRandomRows, 19970101), "track_exact");
+    WARN("track_keeping (exact): max |ours - fuzzylite@1000| = " << exact.max_difference << " at " << exact.worst);
+    // A midpoint sum of 1000 samples of these triangles is off by up to ~7e-7 (measured
+    // 6.5e-7), inside fuzzylite's own 1e-6; a wrong clip or envelope would show at 1e-2.
+    CHECK(exact.max_difference <= 1e-6);
+    CHECK(exact.max_difference > 0.0);  // really the exact integral, not the same samples
+
+    // Sampled at the same resolution, both must agree to rounding.
+    const fuzzy::Engine engine = sampled_copy(path, fuzzy::kDefaultResolution);
     const std::vector<std::vector<double>> rows = sample_inputs(engine, kRandomRows, 19970101);
     const Comparison random = compare_with_fuzzylite(engine, rows, "track");
     WARN("track_keeping: " << random.rows << " rows, max |ours - fuzzylite| = "

@@ -47,5 +47,5 @@ TEST_CASE("fis cli: convert and export write FIS, and refuse what FIS cannot say
     CHECK(piped.status == 0);
     const RunResult refused = fuzzy_tool({"convert", std::string(FUZZY_RULES_DIR) + "/track_keeping.json", fis.string()});
     CHECK(refused.status != 0);
-    CHECK(contains(refused.err, "cannot write as FIS: output 'alpha' with Centroid sampling 1000 midpoints"));
+    CHECK(contains(refused.err, "cannot write as FIS: output 'alpha' with exact Centroid: FIS cannot record a resolution"));
 }

@@ -273,9 +273,26 @@ TEST_CASE("fll: JSON -> FLL -> JSON keeps the outputs of our rule files", "[fll]
             const fuzzy::Engine from_fll = fuzzy::load_fll_from_string(fuzzy::to_fll(original), "written.fll");
             const fuzzy::Engine back = fuzzy::load_engine_from_string(fuzzy::to_json(from_fll), "written.json");
             const auto rows = random_inputs(original, 500);
-            // Every rule file names its resolution, so nothing is resampled on the way.
-            require_identical(original, from_fll, rows);
-            require_identical(original, back, rows);
+            // FLL -> JSON loses nothing. JSON -> FLL keeps a sampled resolution, but fuzzylite
+            // only samples, so an exact integral comes out as kDefaultResolution samples.
+            require_identical(from_fll, back, rows);
+            bool exact = false;
+            for (const fuzzy::OutputVariable& output : original.outputs()) {
+                exact = exact || (!output.defuzzifier->is_weighted() && output.defuzzifier->resolution() == 0);
+            }
+            if (!exact) {
+                require_identical(original, from_fll, rows);
+            } else {
+                for (const fuzzy::OutputVariable& output : from_fll.outputs()) {
+                    CHECK(output.defuzzifier->resolution() == fuzzy::kDefaultResolution);
+                }
+                for (const std::vector<double>& row : rows) {
+                    const std::vector<double> x = original.evaluate(row);
+                    const std::vector<double> y = from_fll.evaluate(row);
+                    // The midpoint rule's error at 1000 samples for these shapes (measured 6.5e-7).
+                    for (std::size_t o = 0; o < x.size(); ++o) CHECK(std::abs(x[o] - y[o]) <= 1e-6);
+                }
+            }
             CHECK(from_fll.rule_count() == original.rule_count());
         }
     }

@@ -1,13 +1,17 @@
 #include <cmath>
 #include <limits>
+#include <span>
 
+#include "defuzzifier/piecewise_linear.hpp"
 #include "engine/evaluation.hpp"
 #include "fuzzy/defuzzifier.hpp"
+#include "fuzzy/defuzzifier/integral.hpp"
 
 namespace fuzzy {
 namespace {
 
-// Samples used to describe one implied set in an explanation (not on the evaluation path).
+// Samples used to describe one implied set in an explanation (not on the evaluation path)
+// when its output does not integrate exactly.
 constexpr int kExplainSamples = 1000;
 
 struct SetMoments {
@@ -15,9 +19,20 @@ struct SetMoments {
     double centroid = std::numeric_limits<double>::quiet_NaN();
 };
 
-SetMoments moments(const ActivatedTerm& implied, Range range) {
-    const double dx = (range.max - range.min) / kExplainSamples;
+SetMoments moments(const ActivatedTerm& implied, Range range, const Defuzzifier* defuzzifier) {
     SetMoments result;
+    // An output that integrates exactly describes each implied set exactly too, so that a
+    // rule's value is the centroid its output would take if it fired alone.
+    const auto* integral = dynamic_cast<const IntegralDefuzzifier*>(defuzzifier);
+    double area = 0.0;
+    double first_moment = 0.0;
+    if (integral != nullptr && integral->exact() &&
+        detail::exact_moments(FuzzyOutput{std::span(&implied, 1)}, range.min, range.max, area, first_moment)) {
+        result.area = area;
+        if (area > 0.0) result.centroid = first_moment / area;
+        return result;
+    }
+    const double dx = (range.max - range.min) / kExplainSamples;
     double moment = 0.0;
     for (int i = 0; i < kExplainSamples; ++i) {
         const double x = range.min + (i + 0.5) * dx;
@@ -90,7 +105,8 @@ Explanation Engine::explain(std::span<const double> inputs) const {
                     contribution.value = evaluation.weighted_value(consequent, degree);
                     contribution.share = degree * contribution.value;  // divided below
                 } else {
-                    const SetMoments m = moments(ActivatedTerm{consequent.term, degree, block.implication}, output.range);
+                    const SetMoments m = moments(ActivatedTerm{consequent.term, degree, block.implication}, output.range,
+                                                output.defuzzifier);
                     contribution.value = m.centroid;
                     contribution.share = m.area;
                     total_area[consequent.output] += m.area;
