@@ -7,6 +7,10 @@ target_link_libraries(fuzzy_test_main PUBLIC Catch2::Catch2)
 file(GLOB FUZZY_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 add_executable(fuzzy_tests ${FUZZY_TEST_SOURCES})
 target_link_libraries(fuzzy_tests PRIVATE fuzzy::fuzzy fuzzy_test_main)
+# Only for test_eigen_batch.cpp (the optional fuzzy/eigen.hpp adapter); the library has no
+# Eigen dependency.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(fuzzy_tests PRIVATE Eigen3::Eigen)
 target_compile_definitions(fuzzy_tests PRIVATE
   FUZZY_RULES_DIR="${FUZZY_SOURCE_RULES_DIR}"
   FUZZY_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
