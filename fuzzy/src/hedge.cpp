@@ -14,6 +14,10 @@ double hedge_extremely(double x) noexcept {
 }
 // "x is any": fuzzylite's Any is 1 whatever the degree (even NaN), and the rule parser lets
 // no term follow it, so the proposition holds for every x.
+// Octave's FIS hedge codes .30 (an antecedent's mu^3) and, in a Sugeno consequent, .30 again
+// (the firing strength's w^(1/3)). fuzzylite has neither: its "extremely" is an S-curve.
+double hedge_cubed(double x) noexcept { return x * x * x; }
+double hedge_cube_root(double x) noexcept { return std::cbrt(x); }
 double hedge_any(double) noexcept { return 1.0; }
 double hedge_seldom(double x) noexcept {
     return x <= 0.5 ? std::sqrt(0.5 * x) : 1.0 - std::sqrt(0.5 * (1.0 - x));
@@ -27,6 +31,8 @@ constexpr std::array kHedges{
     Hedge{"extremely", &hedge_extremely},
     Hedge{"seldom", &hedge_seldom},
     Hedge{"any", &hedge_any},
+    Hedge{"cubed", &hedge_cubed},
+    Hedge{"cube_root", &hedge_cube_root},
 };
 
 }  // namespace

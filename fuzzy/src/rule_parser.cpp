@@ -322,4 +322,11 @@ std::string to_string(const Rule& rule, const std::vector<InputVariable>& inputs
     return text;
 }
 
+bool consequent_hedging_matters(const Rule& rule) noexcept {
+    for (std::size_t c = 0; c + 1 < rule.consequents.size(); ++c) {
+        if (!rule.consequents[c].hedges.empty()) return true;
+    }
+    return false;
+}
+
 }  // namespace fuzzy

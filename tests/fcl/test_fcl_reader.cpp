@@ -113,8 +113,7 @@ const Example kExamples[] = {
 
     // NC (lock-previous) loads; diffFx's Function reads the outputs outputFx and trueFx.
     {"takagi-sugeno/approximation", -1, "52:25", "column 6: expected a variable (known: x, inputX; constants: pi, e), found 'outputFx'"},
-    {"takagi-sugeno/octave/sugeno_tip_calculator", -1, "57:104",
-     "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on"},
+    {"takagi-sugeno/octave/sugeno_tip_calculator", 1e-5, "cumulative consequent hedges; activations below 1e-6 fire here, not in fuzzylite (rule 10 reaches 9.9e-7: up to 4.6e-6)", nullptr},
 };
 
 #ifdef FUZZY_FCL_EXAMPLES_DIR
@@ -440,7 +439,7 @@ TEST_CASE("fcl: malformed files give errors naming line:column", "[fcl][errors]"
         {29, "", "30:29", "output 'y' is Mamdani (COG) but the rule block has no ACT operator (e.g. 'ACT : MIN;')"},
         {29, "  ACT : MIN", "30:3", "expected ';' after ACT, got 'RULE'"},
         {30, "  RULE 1 : if x is lo then y is high;", "line 30", "in rule 'if x is lo then y is high': column 9: expected a term of input 'x' (known: low, high), found 'lo'"},
-        {30, "  RULE 1 : if x is low then y is very high and y is low;", "30:44", "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on to the next consequent and this library does not, so the rule is not supported (write one rule per hedged consequent)"},
+        {30, "  RULE 1 : if x is cubed low then y is high;", "30:20", "'cubed' is not a fuzzylite hedge (it is this library's, for Octave's FIS hedge codes)"},
         {30, "  (* unterminated", "30:3", "unterminated comment: '(*' without '*)'"},
         {34, "END_FUNCTION_BLOCK extra", "34:20", "expected nothing after END_FUNCTION_BLOCK, got 'extra'"},
         {34, "", "35:1", "expected VAR_INPUT, VAR_OUTPUT, FUZZIFY, DEFUZZIFY, RULEBLOCK or END_FUNCTION_BLOCK, got the end of the file"},

@@ -82,8 +82,12 @@ const OctaveExample kOctave[] = {
     {"linear_tip_calculator", ".sum", 1e-12,
      "Sugeno, AggMethod='max': the toolkit max-merges equal rule outputs, MATLAB and we do not; matched with 'sum'"},
     {"mamdani_tip_calculator", "", 1e-9, "Mamdani centroid, 101 endpoints and trapz as evalfis; rounding of the sums"},
-    {"investment_portfolio", "", -1, "63:1: Octave's hedge .30 (mu^(3)) has no equivalent here"},
-    {"sugeno_tip_calculator", "", -1, "89:2: Octave's hedge .30 (mu^(3)) has no equivalent here"},
+    {"investment_portfolio", "", 1e-9,
+     "Mamdani centroid; 'not cubed' antecedents (Octave's -2.3: 1 - mu^3), Einstein norms; rounding of the sums"},
+    // The toolkit's copy has AggMethod='sum' (fuzzylite's twin says 'max'), so no merge of
+    // equal outputs intervenes.
+    {"sugeno_tip_calculator", "", 1e-12,
+     "Sugeno, AggMethod='sum': cubed and very very antecedents, cube_root and somewhat consequents; rounding only"},
 };
 
 }  // namespace
@@ -194,6 +198,7 @@ TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[
     const fuzzy::FisOptions fuzzylite{100, fuzzy::Sampling::midpoints};
     const std::filesystem::path root = FUZZY_FLL_EXAMPLES_DIR;
     std::size_t loaded = 0;
+    std::size_t differing = 0;
     for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
         if (entry.path().extension() != ".fis") continue;
         if (entry.path().string().find("/original/") != std::string::npos) continue;
@@ -221,6 +226,15 @@ TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[
             // The .fld prints 9 decimals; cubic_approximator's outputs reach 125, so its last
             // digits carry more of fuzzylite's own rounding.
             const double tolerance = name.find("cubic") != std::string::npos ? 1e-7 : 1e-8;
+            // fuzzylite exports its 'extremely' (an S-curve) as the code .3, which Octave and we
+            // read as mu^3 (w^(1/3) in a Sugeno consequent): the FIS file means another engine
+            // than the FLL that made the .fld (docs/formats.md).
+            if (name.find("investment_portfolio") != std::string::npos ||
+                name.find("sugeno_tip_calculator") != std::string::npos) {
+                CHECK(difference > 1e-3);
+                ++differing;
+                continue;
+            }
             CHECK(difference <= tolerance);
             ++loaded;
         } catch (const fuzzy::Error& error) {
@@ -230,13 +244,13 @@ TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[
             const bool known = what.find("a fuzzylite extension) is not supported") != std::string::npos ||
                                what.find("is not supported yet") != std::string::npos ||
 
-                               what.find("Octave's hedge .30") != std::string::npos ||
                                what.find("'dsigmf' is max(0, min(1, s1 - s2))") != std::string::npos ||
                                what.find("a rule needs at least one nonzero antecedent index") != std::string::npos;
             CHECK(known);
         }
     }
     CHECK(loaded == 8);
+    CHECK(differing == 2);
 }
 #endif
 
@@ -322,7 +336,7 @@ TEST_CASE("fis: malformed files name the line and column", "[fis][errors]") {
         {variant("1, 1 (1) : 1", "1 1 (1) : 1"), "t.fis:27:12: expected a rule 'antecedents, consequents (weight) : connection'"},
         {variant("1, 1 (1) : 1", "0, 1 (1) : 1"), "t.fis:27:1: a rule needs at least one nonzero antecedent index"},
         {variant("1, 1 (1) : 1", "1, -1 (1) : 1"), "t.fis:27:4: a negated or hedged Mamdani consequent (-1) hedges the output MF itself"},
-        {variant("1, 1 (1) : 1", "1.3, 1 (1) : 1"), "t.fis:27:1: Octave's hedge .30 (mu^(3)) has no equivalent here"},
+        {variant("1, 1 (1) : 1", "1.6, 1 (1) : 1"), "t.fis:27:1: Octave's hedge .60 (mu^(6)) has no equivalent here; supported: .05 (mu^0.5), .20 (mu^2), .30 (mu^3) and .40 (mu^4)"},
         {variant("AndMethod='min'", "AndMethod='sum'"), "t.fis:7:11: AndMethod='sum' is an s-norm; AndMethod needs a t-norm"},
         {variant("OrMethod='max'", "OrMethod='maxx'"), "t.fis:8:10: unknown OrMethod 'maxx' (expected max, probor, sum, or"},
         {variant("DefuzzMethod='centroid'", "DefuzzMethod='wtaver'"),

@@ -673,3 +673,61 @@ TEST_CASE("Tsukamoto engine types, explain and round trips", "[engine][tsukamoto
         CHECK(std::string(error.what()).find("needs monotonic terms") != std::string::npos);
     }
 }
+
+// fuzzylite 6's Consequent::modify hedges the activation in place: each consequent inherits the
+// hedges of the ones before it (ConsequentHedging::cumulative, which the FLL reader chooses).
+// Degrees stay above fuzzylite's 1e-6 firing threshold on these grids except near the ends,
+// where both sides give the default.
+TEST_CASE("cumulative consequent hedging matches fuzzylite", "[engine][hedge][fuzzylite]") {
+    const std::string kHedgedConsequents = R"(Engine: hedged
+InputVariable: x
+  range: 0 1
+  term: lo Triangle -1 0 1
+  term: hi Triangle 0 1 2
+OutputVariable: s
+  range: 0 1
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  default: nan
+  term: a Constant 0.2
+  term: b Constant 0.9
+OutputVariable: t
+  range: 0 1
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  default: nan
+  term: a Constant 0.2
+  term: b Constant 0.9
+OutputVariable: m
+  range: 0 1
+  aggregation: AGGREGATION
+  defuzzifier: Centroid 200
+  default: nan
+  term: a Triangle 0 0.3 0.6
+  term: b Triangle 0.4 0.7 1
+RuleBlock: b
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: Minimum
+  activation: General
+  rule: if x is lo then s is extremely a and m is very a and t is somewhat a
+  rule: if x is hi then t is seldom b and s is not b and m is b
+  rule: if x is very hi then m is somewhat b and s is very a
+)";
+    for (const char* aggregation : {"Maximum", "AlgebraicSum"}) {
+        DYNAMIC_SECTION(aggregation) {
+            const std::string fll = replace_all(kHedgedConsequents, "AGGREGATION", aggregation);
+            CHECK(fuzzy::load_fll_from_string(fll).consequent_hedging() == fuzzy::ConsequentHedging::cumulative);
+            const Comparison c = compare_with_fuzzylite(fll, grid_1d(0.01, 0.99, 200));
+            INFO("max difference " << c.max_difference);
+            CHECK(c.nan_mismatches == 0);
+            CHECK(c.max_difference <= 1e-12);
+            // The same engine hedging each consequent on its own differs.
+            fuzzy::EngineDefinition independent = fuzzy::read_fll(fll);
+            independent.consequent_hedging = fuzzy::ConsequentHedging::independent;
+            const fuzzy::Engine other(independent);
+            const fuzzy::Engine ours = fuzzy::load_fll_from_string(fll);
+            CHECK(other.evaluate(std::vector<double>{0.3}) != ours.evaluate(std::vector<double>{0.3}));
+        }
+    }
+}

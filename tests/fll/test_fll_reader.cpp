@@ -77,8 +77,9 @@ const Example kExamples[] = {
     // asserting the exact error our reader gives.
     // lock-previous and the Function sin(inputX)/inputX load; diffFx's Function reads outputs.
     {"takagi-sugeno/approximation", -1, "49:28", "'outputFx' is an output variable: a Function reading outputs (a chained"},
-    {"takagi-sugeno/octave/sugeno_tip_calculator", -1, "53:101",
-     "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on"},
+    // fuzzylite's cumulative consequent hedging: "CheapTip is extremely Low and AverageTip is
+    // very Low" implies AverageTip at very(extremely(w)).
+    {"takagi-sugeno/octave/sugeno_tip_calculator", 1e-5, "cumulative consequent hedges; activations below 1e-6 fire here, not in fuzzylite (rule 10 reaches 9.9e-7: up to 4.6e-6)", nullptr},
 };
 
 #ifdef FUZZY_FLL_EXAMPLES_DIR
@@ -369,7 +370,8 @@ TEST_CASE("fll: malformed files give errors naming the line", "[fll][errors]") {
         {7, "  colour: red", "7:3", "unknown key 'colour' in InputVariable 'x' (expected one of: description, enabled, range, lock-range, term)"},
         {3, "  enabled: false", "3:12", "disabled variables (enabled: false) are not supported yet; remove the variable or enable it"},
         {5, "  range: 0 2", "5:3", "'range' given twice (first at line 4)"},
-        {24, "  rule: if x is low then y is very high and y is low", "24:41", "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on to the next consequent and this library does not, so the rule is not supported (write one rule per hedged consequent)"},
+        {24, "  rule: if x is cubed low then y is high", "24:17", "'cubed' is not a fuzzylite hedge (it is this library's, for Octave's FIS hedge codes)"},
+        {24, "  rule: if x is low then y is not cube_root high", "24:35", "'cube_root' is not a fuzzylite hedge (it is this library's, for Octave's FIS hedge codes)"},
         {12, "  aggregation: Maximal", "12:16", "unknown s-norm 'Maximal' for 'aggregation' (fuzzylite's s-norms: Maximum, AlgebraicSum, BoundedSum, DrasticSum, EinsteinSum, HamacherSum, NilpotentMaximum, NormalizedSum, UnboundedSum, or none)"},
         {12, "  aggregation: none", "line 12", "output 'y' uses Centroid, which needs an aggregation s-norm (e.g. 'aggregation: Maximum'); none is only for weighted defuzzifiers"},
         {13, "  defuzzifier: Centroid many", "13:25", "expected a positive integer resolution after Centroid, got 'many'"},

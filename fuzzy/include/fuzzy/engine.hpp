@@ -77,6 +77,11 @@ public:
     [[nodiscard]] const std::vector<OutputVariable>& outputs() const noexcept;
     [[nodiscard]] const std::vector<RuleBlock>& rule_blocks() const noexcept;
     [[nodiscard]] std::size_t rule_count() const noexcept;
+    /// The definition's consequent hedging (fuzzylite's cumulative, or independent).
+    [[nodiscard]] ConsequentHedging consequent_hedging() const noexcept;
+    /// True if some rule has a hedged consequent followed by another consequent: only then do
+    /// the two consequent hedging modes give different results.
+    [[nodiscard]] bool consequent_hedging_matters() const noexcept;
     /// The source given in the definition (a path, or "<string>").
     [[nodiscard]] const std::string& source() const noexcept;
 

@@ -31,6 +31,18 @@ struct RuleBlockDefinition {
     std::vector<std::string> rule_locations;
 };
 
+/// How the hedges of a rule's consequents reach the following consequents of that rule.
+enum class ConsequentHedging {
+    /// Each consequent hedges the rule's activation on its own: in "then a is very x and b is
+    /// y", b is implied at the activation. What the rule text says, and MATLAB and Octave's
+    /// meaning.
+    independent,
+    /// fuzzylite 6's meaning (Consequent::modify hedges the activation in place): each
+    /// consequent gets the activation hedged by its own hedges and by those of every consequent
+    /// before it, so above b is implied at very(activation). The FLL and FCL readers choose it.
+    cumulative,
+};
+
 /// Everything an engine is made of, as plain data. Build one in code, or let
 /// `load_engine()` read one from a rule file, then construct an `Engine` from it.
 struct EngineDefinition {
@@ -39,6 +51,8 @@ struct EngineDefinition {
     std::vector<InputVariable> inputs;
     std::vector<OutputVariable> outputs;
     std::vector<RuleBlockDefinition> rule_blocks;
+    /// Only matters for a rule with a hedged consequent followed by another consequent.
+    ConsequentHedging consequent_hedging = ConsequentHedging::independent;
     /// Where the definition came from ("rules/x.json", "<string>"); prefixes error messages.
     std::string source;
 };

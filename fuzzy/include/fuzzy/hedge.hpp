@@ -29,8 +29,9 @@ private:
     Function function_;
 };
 
-/// The hedge with that rule-text name, if any ("not", "very", "somewhat", "extremely",
-/// "seldom", "any").
+/// The hedge with that rule-text name, if any: fuzzylite's "not" (1 - mu), "very" (mu^2),
+/// "somewhat" (sqrt(mu)), "extremely", "seldom" and "any", and Octave's "cubed" (mu^3) and
+/// "cube_root" (mu^(1/3)), which fuzzylite lacks.
 [[nodiscard]] std::optional<Hedge> find_hedge(std::string_view name) noexcept;
 [[nodiscard]] std::vector<std::string_view> hedge_names();
 

@@ -66,6 +66,11 @@ struct RuleBlock {
 [[nodiscard]] Rule parse_rule(const std::string& text, const std::vector<InputVariable>& inputs,
                               const std::vector<OutputVariable>& outputs);
 
+/// True if a hedged consequent of the rule is followed by another consequent: only then do
+/// `ConsequentHedging::independent` and `cumulative` (fuzzylite 6) give the rule different
+/// meanings.
+[[nodiscard]] bool consequent_hedging_matters(const Rule& rule) noexcept;
+
 /// The antecedent written back as text, fully parenthesised where operators mix, so that any
 /// reader (fuzzylite included) gives it the same meaning.
 [[nodiscard]] std::string to_string(const Expression& expression,

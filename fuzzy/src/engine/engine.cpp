@@ -317,6 +317,17 @@ const std::string& Engine::source() const noexcept { return definition_->source;
 
 std::size_t Engine::rule_count() const noexcept { return plan_->rules.size(); }
 
+ConsequentHedging Engine::consequent_hedging() const noexcept { return definition_->consequent_hedging; }
+
+bool Engine::consequent_hedging_matters() const noexcept {
+    for (const RuleBlock& block : *rule_blocks_) {
+        for (const Rule& rule : block.rules) {
+            if (fuzzy::consequent_hedging_matters(rule)) return true;
+        }
+    }
+    return false;
+}
+
 std::optional<std::size_t> Engine::find_input(std::string_view name) const noexcept {
     for (std::size_t i = 0; i < inputs().size(); ++i) {
         if (inputs()[i].name == name) return i;

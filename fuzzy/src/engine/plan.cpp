@@ -210,6 +210,12 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
             plan.max_stack = std::max(plan.max_stack, emit(plan, *rule.antecedent));
             compiled_rule.code_end = to_u32(plan.code.size());
             compiled_rule.consequent_begin = to_u32(plan.consequents.size());
+            // Cumulative hedging is compiled into the hedge lists: a consequent's list is the
+            // hedges of every earlier consequent of the rule, then its own, so every path that
+            // fires a consequent (flat loop, grid, general path, explain) applies the same
+            // consequent_degree() and the fast paths stay valid.
+            std::vector<Hedge> inherited;
+            const bool cumulative = definition.consequent_hedging == ConsequentHedging::cumulative;
             for (const Proposition& p : rule.consequents) {
                 Plan::Output& output = plan.outputs[p.variable];
                 Plan::Consequent consequent;
@@ -220,7 +226,12 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
                     consequent.is_constant = true;
                     consequent.constant = constant->constant();
                 }
-                std::tie(consequent.hedge_begin, consequent.hedge_end) = append_hedges(plan, p.hedges);
+                if (cumulative) {
+                    inherited.insert(inherited.end(), p.hedges.begin(), p.hedges.end());
+                    std::tie(consequent.hedge_begin, consequent.hedge_end) = append_hedges(plan, inherited);
+                } else {
+                    std::tie(consequent.hedge_begin, consequent.hedge_end) = append_hedges(plan, p.hedges);
+                }
                 plan.consequents.push_back(consequent);
                 ++consequents_per_output[p.variable];
                 if (output.implication == nullptr) {

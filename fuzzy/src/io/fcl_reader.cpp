@@ -920,6 +920,9 @@ private:
         EngineDefinition definition;
         definition.source = source_;
         definition.name = name_;
+        // fuzzylite reads FCL into the same engine as FLL: Consequent::modify hedges the
+        // activation in place, so a hedged consequent's degree reaches the consequents after it.
+        definition.consequent_hedging = ConsequentHedging::cumulative;
         const std::string root = at(engine_line_, 1);
         locations_.emplace_back("/inputs", root);
         locations_.emplace_back("/outputs", root);
@@ -1027,7 +1030,6 @@ private:
         std::string text = rule.text;
         const std::vector<Word> words = split_rule(rule);
         bool consequent = false;
-        bool hedged_consequent = false;
         std::vector<std::string> normalized;
         for (std::size_t w = 0; w < words.size(); ++w) {
             const Word& word = words[w];
@@ -1045,14 +1047,10 @@ private:
                 continue;
             }
             if (key == "with") break;
-            // fuzzylite 6 passes a hedged consequent's degree on to the next consequent; this
-            // library hedges each on its own, so such a rule would mean something else.
-            if (consequent && is_hedge(key) && previous == "is") hedged_consequent = true;
-            if (consequent && hedged_consequent && key == "and") {
+            // Our Octave hedges are no fuzzylite hedges: fuzzylite would take them for terms.
+            if ((key == "cubed" || key == "cube_root") && (previous == "is" || is_hedge(previous))) {
                 fail_in_rule(rule, word,
-                             "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged "
-                             "degree on to the next consequent and this library does not, so the rule is not "
-                             "supported (write one rule per hedged consequent)");
+                             "'" + key + "' is not a fuzzylite hedge (it is this library's, for Octave's FIS hedge codes)");
             }
             if (!consequent) {
                 if (key == "and" && !block.conjunction) {

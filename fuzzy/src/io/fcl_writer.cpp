@@ -18,6 +18,7 @@
 #include "fuzzy/term.hpp"
 #include "fuzzy/term/function.hpp"
 #include "fuzzy/variable.hpp"
+#include "io/fuzzylite_rules.hpp"
 
 namespace fuzzy {
 namespace {
@@ -148,6 +149,7 @@ std::string method(const Defuzzifier& defuzzifier, const std::string& name, cons
 
 std::string to_fcl(const Engine& engine) {
     const std::string& source = engine.source();
+    detail::check_rules_for_fuzzylite(engine, "FCL");
     const std::vector<InputVariable>& inputs = engine.inputs();
     const std::vector<OutputVariable>& outputs = engine.outputs();
     std::vector<std::string> input_names;

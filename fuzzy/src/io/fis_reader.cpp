@@ -541,8 +541,8 @@ private:
         std::string result;
         for (const char c : name) result += std::isalnum(static_cast<unsigned char>(c)) != 0 ? c : '_';
         if (result.empty() || std::isdigit(static_cast<unsigned char>(result.front())) != 0) result.insert(0, "_");
-        static constexpr std::array<std::string_view, 12> kReserved = {
-            "if", "then", "and", "or", "is", "with", "not", "very", "somewhat", "extremely", "seldom", "any"};
+        static constexpr std::array<std::string_view, 14> kReserved = {
+            "if", "then", "and", "or", "is", "with", "not", "very", "somewhat", "extremely", "seldom", "any", "cubed", "cube_root"};
         if (std::find(kReserved.begin(), kReserved.end(), result) != kReserved.end()) result += '_';
         return result;
     }
@@ -698,20 +698,30 @@ private:
                             ") hedges the output MF itself in Octave, which this library cannot represent");
         }
         if (hedge != 0.0) {
-            // Antecedent: mu^h. Sugeno consequent (Octave): the firing strength w^(1/h).
+            // Antecedent: mu^h. Sugeno consequent (Octave's eval_rules_sugeno): the firing
+            // strength w^(1/h). Either way the negation comes after the hedge: 1 - mu^h.
             const double power = consequent ? 1.0 / hedge : hedge;
-            if (power == 2.0) {
-                prefix = "very ";
-            } else if (power == 0.5) {
-                prefix = "somewhat ";
-            } else {
+            prefix = hedges_for_power(power);
+            if (prefix.empty()) {
                 fail(where, "Octave's hedge ." + hedge_digits(hedge) + " (" + (consequent ? "w^(1/" : "mu^(") + format(hedge) +
                                 ")) has no equivalent here; supported: " +
-                                (consequent ? ".20 (w^(1/2), somewhat) and .05 (w^2, very)" : ".05 (somewhat) and .20 (very)"));
+                                (consequent ? ".05 (w^2), .20 (w^(1/2)), .30 (w^(1/3)) and .40 (w^(1/4))"
+                                            : ".05 (mu^0.5), .20 (mu^2), .30 (mu^3) and .40 (mu^4)"));
             }
         }
         if (negated) prefix = "not " + prefix;
         return prefix + terms[index - 1].name;
+    }
+
+    /// Our hedges, as rule text, that raise a degree to `power`; empty if none do.
+    static std::string hedges_for_power(double power) {
+        if (power == 2.0) return "very ";
+        if (power == 0.5) return "somewhat ";
+        if (power == 3.0) return "cubed ";
+        if (power == 1.0 / 3.0) return "cube_root ";
+        if (power == 4.0) return "very very ";
+        if (power == 0.25) return "somewhat somewhat ";
+        return {};
     }
 
     static std::string hedge_digits(double hedge) {

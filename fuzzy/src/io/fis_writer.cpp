@@ -91,6 +91,16 @@ public:
             }
         }
 
+        if (engine_.consequent_hedging() == ConsequentHedging::cumulative) {
+            for (const RuleBlock& each : blocks) {
+                for (const Rule& rule : each.rules) {
+                    if (consequent_hedging_matters(rule)) {
+                        refuse("rule '" + rule.text + "': cumulative consequent hedging (fuzzylite's) passes its hedged "
+                               "consequent's degree on to the next consequent, and Octave hedges each on its own");
+                    }
+                }
+            }
+        }
         std::size_t rule_count = 0;
         for (const RuleBlock& each : blocks) rule_count += each.rules.size();
         std::string out;
@@ -174,26 +184,43 @@ private:
     }
 
     /// The FIS code of a proposition: the 1-based term index, Octave's hedge in the fraction,
-    /// negative for not.
+    /// negative for not. Octave negates after hedging (1 - mu^h), so "not" may only come last.
     std::string code(const Proposition& proposition, const Rule& rule, bool consequent, bool sugeno) const {
-        bool negated = false;
+        std::vector<Hedge> hedges = proposition.hedges;  // in the order they apply
+        const bool negated = !hedges.empty() && hedges.back().name() == "not";
+        if (negated) hedges.pop_back();
+        // The power the remaining hedges raise the degree to (very very = 4).
+        double power = 1.0;
+        for (const Hedge& hedge : hedges) {
+            const std::string_view name = hedge.name();
+            if (name == "very") {
+                power *= 2.0;
+            } else if (name == "somewhat") {
+                power *= 0.5;
+            } else if (name == "cubed") {
+                power *= 3.0;
+            } else if (name == "cube_root") {
+                power /= 3.0;
+            } else {
+                refuse("rule '" + rule.text + "': the hedge '" + std::string(name) + "' has no FIS code" +
+                       (name == "not" ? " where it stands (Octave negates last: 'not' must come first)" : ""));
+            }
+        }
+        // Antecedents raise mu to the code's power h; Octave's Sugeno consequents take w^(1/h).
+        const double h = consequent ? 1.0 / power : power;
         std::string hedge;
-        std::size_t h = 0;
-        const std::vector<Hedge>& hedges = proposition.hedges;
-        if (h < hedges.size() && hedges[h].name() == "not") {
-            negated = true;
-            ++h;
-        }
-        if (h < hedges.size()) {
-            const std::string_view name = hedges[h].name();
-            // Antecedents raise mu to the power; Octave's Sugeno consequents take w^(1/power).
-            if (name == "very") hedge = consequent ? ".05" : ".2";
-            if (name == "somewhat") hedge = consequent ? ".2" : ".05";
-            if (hedge.empty()) refuse("rule '" + rule.text + "': the hedge '" + std::string(name) + "' has no FIS code");
-            ++h;
-        }
-        if (h < hedges.size()) {
-            refuse("rule '" + rule.text + "': FIS encodes at most 'not' followed by one hedge (very or somewhat)");
+        if (hedges.empty()) {
+        } else if (h == 0.5) {
+            hedge = ".05";
+        } else if (h == 2.0) {
+            hedge = ".2";
+        } else if (h == 3.0) {
+            hedge = ".3";
+        } else if (h == 4.0) {
+            hedge = ".4";
+        } else {
+            refuse("rule '" + rule.text + "': FIS hedge codes raise a degree to the power 1/2, 2, 3 or 4 (" +
+                   (consequent ? "w^(1/h) in a Sugeno consequent" : "mu^h") + "), and these hedges do not");
         }
         if (consequent && !sugeno && (negated || !hedge.empty())) {
             refuse("rule '" + rule.text + "': a hedged Mamdani consequent means another thing in Octave (it hedges the MF)");

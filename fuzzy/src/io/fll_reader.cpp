@@ -723,6 +723,9 @@ private:
         EngineDefinition definition;
         definition.source = source_;
         definition.name = name_;
+        // fuzzylite's Consequent::modify hedges the activation in place, so a hedged
+        // consequent's degree reaches the consequents after it.
+        definition.consequent_hedging = ConsequentHedging::cumulative;
         definition.description = description_;
         const std::string root = at(engine_line_ != 0 ? engine_line_ : 1, 1);
         locations_.emplace_back("/name", root);
@@ -823,7 +826,6 @@ private:
             words = split(spaced, rule.column);
         }
         bool consequent = false;
-        bool hedged_consequent = false;
         for (std::size_t w = 0; w < words.size(); ++w) {
             const Token& word = words[w];
             if (word.text == "then") {
@@ -831,15 +833,11 @@ private:
                 continue;
             }
             if (word.text == "with") break;
-            // fuzzylite 6 applies a consequent's hedges to a running degree that the following
-            // consequents then inherit; this library hedges each consequent on its own. Rather
-            // than load such a rule with another meaning, refuse it.
-            if (consequent && is_hedge_word(word.text) && w > 0 && words[w - 1].text == "is") hedged_consequent = true;
-            if (consequent && hedged_consequent && word.text == "and") {
+            // Our Octave hedges are no fuzzylite hedges: fuzzylite would take them for terms.
+            if ((word.text == "cubed" || word.text == "cube_root") && w > 0 &&
+                (words[w - 1].text == "is" || is_hedge_word(words[w - 1].text))) {
                 fail(rule.line, word.column,
-                     "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged "
-                     "degree on to the next consequent and this library does not, so the rule is not "
-                     "supported (write one rule per hedged consequent)");
+                     "'" + word.text + "' is not a fuzzylite hedge (it is this library's, for Octave's FIS hedge codes)");
             }
             if (!consequent) {
                 if (word.text == "and" && !block.conjunction) {

@@ -19,6 +19,7 @@
 #include "fuzzy/term/function.hpp"
 #include "fuzzy/variable.hpp"
 #include "io/fuzzylite_names.hpp"
+#include "io/fuzzylite_rules.hpp"
 
 namespace fuzzy {
 namespace {
@@ -204,6 +205,7 @@ bool only_sugeno_consequents(const RuleBlock& block, const std::vector<OutputVar
 
 std::string to_fll(const Engine& engine) {
     const std::string& source = engine.source();
+    detail::check_rules_for_fuzzylite(engine, "FLL");
 
     // Rename on copies so that the canonical rule text (to_string) uses the same valid names
     // as the variable and term declarations. Variables share one namespace in fuzzylite.

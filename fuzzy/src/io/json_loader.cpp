@@ -403,11 +403,22 @@ RuleBlockDefinition read_block(const JsonNode& node, EngineDefinition& definitio
 
 EngineDefinition read_definition(const nlohmann::json& document, const std::string& source) {
     const JsonNode root(document, "", source);
-    root.expect_object({"name", "type", "inputs", "outputs", "rule_blocks"});
+    root.expect_object({"name", "type", "inputs", "outputs", "rule_blocks", "consequent_hedging"});
     EngineDefinition definition;
     definition.source = source;
     definition.name = root.string_or("name", "");
     definition.description = root.string_or("description", "");
+    if (root.has("consequent_hedging")) {
+        const JsonNode hedging = root.at("consequent_hedging");
+        const std::string mode = hedging.as_string();
+        if (mode == "independent") {
+            definition.consequent_hedging = ConsequentHedging::independent;
+        } else if (mode == "cumulative") {
+            definition.consequent_hedging = ConsequentHedging::cumulative;
+        } else {
+            hedging.fail("expected \"independent\" or \"cumulative\" (fuzzylite 6's), got \"" + mode + "\"");
+        }
+    }
     const JsonNode inputs = root.at("inputs");
     const std::size_t input_count = inputs.array_size();
     // Names first: a Function term may refer to any input, also to later ones.

@@ -68,6 +68,11 @@ std::string to_json(const Engine& engine) {
     root["$schema"] = "fuzzy-engine.schema.json";
     root["name"] = engine.name();
     if (!engine.description().empty()) root["description"] = engine.description();
+    // Written only where it changes a result, so that an FLL file read as cumulative (and
+    // with no hedged consequent before another) converts to the same JSON as before.
+    if (engine.consequent_hedging() == ConsequentHedging::cumulative && engine.consequent_hedging_matters()) {
+        root["consequent_hedging"] = "cumulative";
+    }
     nlohmann::json inputs = nlohmann::json::array();
     for (const InputVariable& input : engine.inputs()) {
         nlohmann::json object;
