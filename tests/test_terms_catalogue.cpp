@@ -206,6 +206,28 @@ TEST_CASE("Function: grammar, precedence and fuzzylite's functions", "[term][fun
         // An input named like a constant or x shadows it.
         CHECK(function("e + 1", {"e"})->value(std::vector<double>{4.0}) == 5.0);
     }
+    SECTION("output names follow the inputs: value() reads inputs, then outputs") {
+        const std::vector<std::string> inputs{"a", "b"};
+        const std::vector<std::string> outputs{"y", "z"};
+        fuzzy::TermContext context;
+        context.input_names = inputs;
+        context.output_names = outputs;
+        context.formula = "z - 2 * a + z / y";
+        const auto term = make_term("Function", {}, 1.0, context);
+        const auto& f = dynamic_cast<const fuzzy::FunctionTerm&>(*term);
+        CHECK(f.is_sugeno());
+        CHECK(f.reads_outputs());
+        CHECK(std::vector<std::size_t>(f.outputs_read().begin(), f.outputs_read().end()) == std::vector<std::size_t>{0, 1});
+        // a = 1, b = 5, y = 4, z = 8: 8 - 2 + 2.
+        CHECK(f.value(std::vector<double>{1.0, 5.0, 4.0, 8.0}) == 8.0);
+        // A variable beyond the span reads NaN (never out of bounds).
+        CHECK(std::isnan(f.value(std::vector<double>{1.0, 5.0})));
+        CHECK(f.canonical_formula(inputs, outputs) == "((z - (2 * a)) + (z / y))");
+        CHECK_FALSE(dynamic_cast<const fuzzy::FunctionTerm&>(*function("a + b", inputs)).reads_outputs());
+        // x next to an output is refused, as next to an input.
+        context.formula = "x * y";
+        CHECK_THROWS_WITH(make_term("Function", {}, 1.0, context), Contains("not both"));
+    }
     SECTION("canonical text reads back with the same meaning, and is a fixed point") {
         const std::vector<std::string> names{"a"};
         for (const char* formula : {"-2^2 + a", "~a^2 % 3", "max(a, 2) * -pi", "2^3^2 - 1e-3 / a"}) {
@@ -236,7 +258,7 @@ TEST_CASE("Function: errors name the column and what was expected", "[term][func
     CHECK(formula_error("2x") == "column 2: expected an operator after the number 2, found 'x'");
     CHECK(formula_error("1.2.3") == "column 1: expected a finite number, found '1.2.3'");
     CHECK(formula_error("") == "column 1: expected a formula, found nothing");
-    CHECK_THAT(formula_error("x + a", {"a"}), Contains("either x (a membership function) or the input variables"));
+    CHECK_THAT(formula_error("x + a", {"a"}), Contains("either x (a membership function) or the engine's variables"));
     SECTION("hostile formulas are refused, not recursed into") {
         const std::string deep = std::string(200, '(') + "x" + std::string(200, ')');
         CHECK_THAT(formula_error(deep), Contains("at most 64 nested"));

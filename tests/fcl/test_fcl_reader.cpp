@@ -108,11 +108,8 @@ const Example kExamples[] = {
     {"tsukamoto/tsukamoto", 1e-9, "9-decimal .fld; Tsukamoto (COGS over monotonic terms), slopes < 1", nullptr},
     {"mamdani/AllTerms", 5e-3, "FCL has no resolution: Centroid 100, the .fld's 200 (fuzzylite on the FCL: 4.7e-03)", nullptr},
     {"mamdani/octave/investment_portfolio", 1e-3, "FCL has no resolution: Centroid 100, the .fld's 200 (fuzzylite on the FCL: 9.1e-04)", nullptr},
+    {"takagi-sugeno/approximation", 2e-9, "9-decimal .fld; Functions reading outputs, NC (lock-previous); slopes < 0.9", nullptr},
     // Unsupported, as in FLL: the table stays honest by asserting the exact error.
-
-
-    // NC (lock-previous) loads; diffFx's Function reads the outputs outputFx and trueFx.
-    {"takagi-sugeno/approximation", -1, "52:25", "column 6: expected a variable (known: x, inputX; constants: pi, e), found 'outputFx'"},
     {"takagi-sugeno/octave/sugeno_tip_calculator", -1, "57:104",
      "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on"},
 };

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -37,9 +38,11 @@ struct Comparison {
     std::size_t values = 0;
 };
 
-Comparison compare_with_fuzzylite(const std::string& fll, const std::vector<std::vector<double>>& rows) {
+/// `theirs`: fuzzylite's engine when it cannot import `fll` itself (by default it does).
+Comparison compare_with_fuzzylite(const std::string& fll, const std::vector<std::vector<double>>& rows,
+                                  std::unique_ptr<fl::Engine> theirs = nullptr) {
     const fuzzy::Engine ours = fuzzy::load_fll_from_string(fll);
-    std::unique_ptr<fl::Engine> theirs(fl::FllImporter().fromString(fll));
+    if (!theirs) theirs.reset(fl::FllImporter().fromString(fll));
     REQUIRE(theirs->numberOfInputVariables() == ours.inputs().size());
     REQUIRE(theirs->numberOfOutputVariables() == ours.outputs().size());
     fuzzy::Workspace workspace = ours.make_workspace();
@@ -673,3 +676,128 @@ TEST_CASE("Tsukamoto engine types, explain and round trips", "[engine][tsukamoto
         CHECK(std::string(error.what()).find("needs monotonic terms") != std::string::npos);
     }
 }
+
+namespace {
+
+// Functions reading outputs in both orders: `early` reads `late` (declared after it: the
+// previous evaluation's value, NaN at first, which max(., ~1) turns into -1 in both
+// libraries), `mid` reads `early` (this evaluation's) and itself (the previous one), `late`
+// reads `early` and `mid` (this evaluation's) and itself, and is clamped by lock-range before
+// anyone reads it. Rule weights, a Linear next to the Functions, WeightedSum and lock-previous
+// complete it. Every input lies strictly inside (0, 1), where every term is nonzero, so no
+// output is left without a fired rule.
+const char* const kFunctionOutputsEngine = R"(Engine: function_outputs
+InputVariable: u
+  range: 0.000 1.000
+  term: low Triangle -1.000 0.000 1.000
+  term: high Triangle 0.000 1.000 2.000
+InputVariable: v
+  range: 0.000 1.000
+  term: low Triangle -1.000 0.000 1.000
+  term: high Triangle 0.000 1.000 2.000
+OutputVariable: early
+  range: -10.000 10.000
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  default: nan
+  term: e1 Function 0.5 * max(late, ~1) + u
+  term: e2 Constant 0.300
+OutputVariable: mid
+  range: -10.000 10.000
+  aggregation: none
+  defuzzifier: WeightedSum TakagiSugeno
+  default: nan
+  lock-previous: true
+  term: m1 Linear 1.000 2.000 0.500
+  term: m2 Function early - v + 0.5 * max(mid, ~2)
+OutputVariable: late
+  range: -1.000 1.500
+  lock-range: true
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  default: 0.000
+  term: l1 Function 3 * fabs(early - mid) - 0.5 * max(late, 0)
+  term: l2 Constant 1.000
+RuleBlock:
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: none
+  activation: General
+  rule: if u is low and v is low then early is e1 and mid is m1
+  rule: if u is high then early is e2 and late is l1
+  rule: if v is high then mid is m2 and late is l2
+  rule: if u is low or v is high then late is l1 with 0.5
+)";
+
+/// fuzzylite's engine for `fll`, its Function formulas loaded once every variable exists.
+/// fuzzylite's FLL importer evaluates a formula while loading it, so it refuses one naming a
+/// variable declared later ("unknown variable <late>"); an engine built in code has no such
+/// limit, and that is the meaning compared here: each term is imported as "Function 0", then
+/// given its formula.
+std::unique_ptr<fl::Engine> fuzzylite_with_functions_loaded_last(const std::string& fll) {
+    std::vector<std::string> formulas;
+    std::istringstream in(fll);
+    std::string placeholder;
+    for (std::string line; std::getline(in, line);) {
+        const std::size_t at = line.find(" Function ");
+        if (line.find("term:") != std::string::npos && at != std::string::npos) {
+            formulas.push_back(line.substr(at + 10));
+            line = line.substr(0, at) + " Function 0";
+        }
+        placeholder += line + "\n";
+    }
+    std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromString(placeholder));
+    std::size_t next = 0;
+    std::vector<fl::Variable*> variables;
+    for (std::size_t i = 0; i < engine->numberOfInputVariables(); ++i) variables.push_back(engine->getInputVariable(i));
+    for (std::size_t o = 0; o < engine->numberOfOutputVariables(); ++o) variables.push_back(engine->getOutputVariable(o));
+    for (fl::Variable* variable : variables) {
+        for (std::size_t t = 0; t < variable->numberOfTerms(); ++t) {
+            if (auto* function = dynamic_cast<fl::Function*>(variable->getTerm(t))) function->load(formulas.at(next++));
+        }
+    }
+    REQUIRE(next == formulas.size());
+    return engine;
+}
+
+}  // namespace
+
+TEST_CASE("Function consequents reading outputs match fuzzylite in sequence", "[engine][function-outputs][fuzzylite]") {
+    std::vector<std::vector<double>> rows = grid_2d(0.0, 1.0, 30);
+    std::mt19937_64 generator(20261215);
+    std::uniform_real_distribution<double> inside(1e-3, 1.0 - 1e-3);
+    for (int r = 0; r < 500; ++r) rows.push_back({inside(generator), inside(generator)});
+    const Comparison c =
+        compare_with_fuzzylite(kFunctionOutputsEngine, rows, fuzzylite_with_functions_loaded_last(kFunctionOutputsEngine));
+    CHECK(c.values == rows.size() * 3);
+    CHECK(c.nan_mismatches == 0);
+    CHECK(c.max_difference <= 1e-12);  // measured: 0 (the same sums in the same order)
+
+    // The first evaluation reads late's NaN: e1 = 0.5 x -1 + u. At u = v = 0.5 every term is
+    // 0.5, so early = (0.5 (u - 0.5) + 0.5 x 0.3) / 1 = 0.15.
+    const fuzzy::Engine engine = fuzzy::load_fll_from_string(kFunctionOutputsEngine);
+    fuzzy::Workspace workspace = engine.make_workspace();
+    std::vector<double> out(3);
+    engine.evaluate(std::vector<double>{0.5, 0.5}, out, workspace);
+    CHECK(out[0] == Approx(0.15).epsilon(1e-14));
+}
+
+#ifdef FUZZY_FLL_EXAMPLES_DIR
+TEST_CASE("fuzzylite's approximation example matches fuzzylite in sequence", "[engine][function-outputs][fuzzylite]") {
+    std::ifstream in(std::string(FUZZY_FLL_EXAMPLES_DIR) + "/takagi-sugeno/approximation.fll");
+    std::stringstream text;
+    text << in.rdbuf();
+    // x = 0 first (sin(x)/x is NaN there: both give NaN, there being no previous value yet;
+    // later, fuzzylite would keep trueFx's NaN where we take its previous value, docs/engine.md
+    // Edge cases), then random points with x = 10 (no rule for outputFx: lock-previous) now and
+    // then. Measured: no difference at all; the tolerance leaves room for a compiler's
+    // contractions.
+    std::vector<std::vector<double>> rows = {{0.0}};
+    std::mt19937_64 generator(4);
+    std::uniform_real_distribution<double> inside(1e-6, 10.0);
+    for (int r = 0; r < 2000; ++r) rows.push_back({r % 97 == 5 ? 10.0 : inside(generator)});
+    const Comparison c = compare_with_fuzzylite(text.str(), rows);
+    CHECK(c.nan_mismatches == 0);
+    CHECK(c.max_difference <= 1e-15);
+}
+#endif

@@ -73,10 +73,13 @@ const Example kExamples[] = {
     {"takagi-sugeno/octave/heart_disease_risk", 2e-9, "9-decimal .fld; slopes ~0.5 per input", nullptr},
     {"takagi-sugeno/octave/linear_tip_calculator", 1e-8, "9-decimal .fld; tip slope up to ~1.25 per input", nullptr},
     {"tsukamoto/tsukamoto", 1e-9, "9-decimal .fld; Tsukamoto (WeightedAverage Automatic over monotonic terms), slopes < 1", nullptr},
+    // diffFx = |outputFx - trueFx| reads this evaluation's outputFx and trueFx (declared
+    // before it); lock-previous carries outputFx over x = 10, where no rule fires. The slopes
+    // are at most 0.39 (outputFx), 0.44 (sin(x)/x) and their sum (diffFx): 5e-10 x (1 + 0.83),
+    // plus the 5e-10 of the output's own printing, rounded up.
+    {"takagi-sugeno/approximation", 2e-9, "9-decimal .fld; Functions reading outputs, lock-previous; slopes < 0.9", nullptr},
     // Unsupported: features the library does not have yet. The table stays honest by
     // asserting the exact error our reader gives.
-    // lock-previous and the Function sin(inputX)/inputX load; diffFx's Function reads outputs.
-    {"takagi-sugeno/approximation", -1, "49:28", "'outputFx' is an output variable: a Function reading outputs (a chained"},
     {"takagi-sugeno/octave/sugeno_tip_calculator", -1, "53:101",
      "a hedged consequent followed by another consequent: fuzzylite 6 passes the hedged degree on"},
 };
@@ -264,6 +267,33 @@ TEST_CASE("fll: FLL -> engine -> to_fll -> engine gives identical outputs", "[fl
         }
     }
 }
+
+TEST_CASE("fll: approximation's Functions reading outputs survive FLL -> FLL and FLL -> JSON -> FLL", "[fll][roundtrip][function]") {
+    const Example approximation{"takagi-sugeno/approximation", 0, "", nullptr};
+    const fuzzy::Engine first = fuzzy::load_fll(example_path(approximation, ".fll"));
+    const std::string written = fuzzy::to_fll(first);
+    INFO(written);
+    CHECK(written.find("term: diff Function abs((outputFx - trueFx))") != std::string::npos);
+    const fuzzy::Engine second = fuzzy::load_fll_from_string(written, "written.fll");
+    const fuzzy::Engine from_json = fuzzy::load_engine_from_string(fuzzy::to_json(first), "written.json");
+    CHECK(fuzzy::to_fll(second) == written);
+    CHECK(fuzzy::to_fll(from_json) == written);
+    // In sequence, one workspace each: the outputs read their previous values identically.
+    const Table table = read_fld(example_path(approximation, ".fld"));
+    fuzzy::Workspace a = first.make_workspace(), b = second.make_workspace(), c = from_json.make_workspace();
+    std::vector<double> x(3), y(3), z(3);
+    for (const std::vector<double>& row : table.rows) {
+        const std::vector<double> inputs = inputs_of(first, table, row);
+        first.evaluate(inputs, x, a);
+        second.evaluate(inputs, y, b);
+        from_json.evaluate(inputs, z, c);
+        for (std::size_t o = 0; o < 3; ++o) {
+            INFO("output " << o << " at x = " << inputs[0]);
+            REQUIRE(same(x[o], y[o]));
+            REQUIRE(same(x[o], z[o]));
+        }
+    }
+}
 #endif
 
 TEST_CASE("fll: JSON -> FLL -> JSON keeps the outputs of our rule files", "[fll][roundtrip]") {
@@ -363,8 +393,9 @@ TEST_CASE("fll: malformed files give errors naming the line", "[fll][errors]") {
         {6, "  term: low Function", "6:21", "expected a formula after Function"},
         {6, "  term: low Function x +", "6:25", "expected a number, a variable, a function or '(', found the end of the formula"},
         {6, "  term: low Function max(x,  2", "6:31", "expected ')' after the 2 arguments of max, found the end of the formula"},
-        {6, "  term: low Function 2 * speed", "6:26", "expected a variable (known: x, x; constants: pi, e), found 'speed'"},
-        {6, "  term: low Function y * 2", "6:22", "'y' is an output variable: a Function reading outputs (a chained engine) is not supported yet"},
+        {6, "  term: low Function 2 * speed", "6:26", "expected a variable (known: x, x, y; constants: pi, e), found 'speed'"},
+        {16, "  term: low Function y + yy", "16:26", "expected a variable (known: x, x, y; constants: pi, e), found 'yy'"},
+        {6, "  term: low Function y * 2", "6:13", "Function is a Takagi-Sugeno consequent and cannot be a term of input 'x'"},
         {7, "  term: low Triangle 0 1 1", "7:9", "duplicate term name 'low' in variable 'x' (first at line 6)"},
         {7, "  colour: red", "7:3", "unknown key 'colour' in InputVariable 'x' (expected one of: description, enabled, range, lock-range, term)"},
         {3, "  enabled: false", "3:12", "disabled variables (enabled: false) are not supported yet; remove the variable or enable it"},

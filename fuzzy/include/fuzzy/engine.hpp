@@ -90,8 +90,10 @@ public:
     [[nodiscard]] Workspace make_workspace() const;
 
     /// The fast path: no string lookups, no allocation, no exceptions.
-    /// `workspace` also carries the previous values of lock-previous outputs from one call to
-    /// the next (see Workspace::reset_state); the engine itself holds no state.
+    /// `workspace` also carries state from one call to the next (see Workspace::reset_state):
+    /// the previous values of lock-previous outputs, and each output's last value, which a
+    /// Function consequent of an output declared before it (or of itself) reads; the engine
+    /// itself holds no state. Outputs are defuzzified in declaration order.
     /// `inputs` holds one value per input variable and `outputs` one slot per output, both in
     /// declaration order. If a span is too short, or `workspace` was made by an engine with a
     /// different plan, every available output slot is set to NaN.
@@ -103,9 +105,11 @@ public:
     /// storage passes as `std::span(m.data(), m.size())`). With `threads` > 1 the rows are
     /// split into that many contiguous chunks evaluated in parallel, each with its own
     /// workspace; 0 means std::thread::hardware_concurrency(). Results equal row-by-row
-    /// evaluate() exactly. An engine with a lock-previous output runs on one thread, the rows
-    /// in order with one workspace, since each row's result may depend on the previous. Throws `fuzzy::Error` if the spans do not hold whole rows of the
-    /// same count.
+    /// evaluate() exactly. An engine with a lock-previous output, or with a Function consequent
+    /// that reads an output's previous value (itself or one declared after its own), runs on
+    /// one thread, the rows in order with one workspace, since each row's result may depend on
+    /// the previous. Throws `fuzzy::Error` if the spans do not hold whole rows of the same
+    /// count.
     void evaluate_batch(std::span<const double> inputs, std::span<double> outputs,
                         unsigned threads = 1) const;
 
@@ -117,7 +121,9 @@ public:
     [[nodiscard]] std::map<std::string, double, std::less<>> evaluate(
         const std::map<std::string, double, std::less<>>& by_name) const;
 
-    /// Which rules fired, how strongly, and what each contributed to each output.
+    /// Which rules fired, how strongly, and what each contributed to each output. Runs on a
+    /// fresh workspace, as a first evaluate(): there are no previous values (a Function
+    /// consequent reading its own or a later output reads NaN).
     [[nodiscard]] Explanation explain(std::span<const double> inputs) const;
 
     struct Plan;  ///< compiled evaluation plan (private, see src/engine/plan.hpp)

@@ -33,9 +33,10 @@ public:
     [[nodiscard]] virtual std::vector<double> parameters() const = 0;
     /// True for Takagi-Sugeno consequents, whose `value()` is the crisp rule output.
     [[nodiscard]] virtual bool is_sugeno() const noexcept { return false; }
-    /// The crisp consequent value of a Sugeno term given all engine inputs (in input order).
-    /// Mamdani terms return NaN.
-    [[nodiscard]] virtual double value(std::span<const double> inputs) const noexcept;
+    /// The crisp consequent value of a Sugeno term given the engine's variables: every input
+    /// in input order, then (read only by a Function naming them) every output's current
+    /// value in output order. Mamdani terms return NaN.
+    [[nodiscard]] virtual double value(std::span<const double> variables) const noexcept;
     /// For a piecewise-linear term, its vertices (x ascending, y already scaled by height; two
     /// vertices may share x where the function jumps). The function is linear between
     /// consecutive vertices and constant beyond the first and the last. Empty for other terms.
@@ -77,6 +78,9 @@ struct NamedTerm {
 struct TermContext {
     /// The engine's input variable names, in input order (a Function refers to them by name).
     std::span<const std::string> input_names;
+    /// The engine's output variable names, in output order: a Function (a Takagi-Sugeno
+    /// consequent) may read outputs too. Empty: the formula may name inputs only.
+    std::span<const std::string> output_names;
     /// The input count when `input_names` is empty (a Linear term needs input_count + 1 values).
     std::size_t input_count = 0;
     /// A Function's formula; must be empty for every other type.

@@ -15,15 +15,20 @@ class Workspace {
 public:
     Workspace() = default;
 
-    /// Forgets the previous outputs kept for lock-previous outputs, as if no evaluation had
-    /// run with this workspace yet (start of a new, independent sequence).
+    /// Forgets the values kept from earlier evaluations -- the previous values of
+    /// lock-previous outputs, and the output values a Function consequent may read -- as if no
+    /// evaluation had run with this workspace yet (start of a new, independent sequence).
     void reset_state() noexcept;
 
 private:
     friend class Engine;
     friend struct Evaluation;
     const void* plan_ = nullptr;           // the plan this workspace was sized for
-    std::vector<double> inputs_;           // inputs after non-finite handling and locking
+    // The variables a consequent's value() reads: the inputs after non-finite handling and
+    // locking (scratch), then each output's value as last defuzzified (state, NaN before the
+    // first evaluation: a Function consequent may read an output not yet defuzzified in this
+    // evaluation, and then sees the previous one, as in fuzzylite).
+    std::vector<double> variables_;
     std::vector<double> memberships_;      // one per input term
     std::vector<double> stack_;            // antecedent evaluation stack
     std::vector<double> term_degrees_;     // one per output term (max-merged Mamdani outputs)

@@ -2,6 +2,7 @@
 #include <thread>
 #include <vector>
 
+#include "engine/plan.hpp"
 #include "fuzzy/engine.hpp"
 #include "fuzzy/error.hpp"
 
@@ -19,11 +20,9 @@ void Engine::evaluate_batch(std::span<const double> inputs, std::span<double> ou
                                       std::to_string(output_width) + " outputs");
     }
     if (threads == 0) threads = std::max(1U, std::thread::hardware_concurrency());
-    // Lock-previous outputs carry state from row to row: one workspace, in row order.
-    if (std::any_of(this->outputs().begin(), this->outputs().end(),
-                    [](const OutputVariable& output) { return output.lock_previous; })) {
-        threads = 1;
-    }
+    // Lock-previous outputs, and Function consequents reading an output's previous value,
+    // carry state from row to row: one workspace, in row order.
+    if (plan_->stateful) threads = 1;
     const std::size_t chunks = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(rows, 1));
     const auto run = [&](std::size_t chunk) {
         Workspace workspace = make_workspace();

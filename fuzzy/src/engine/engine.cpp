@@ -347,7 +347,8 @@ Workspace Engine::make_workspace() const {
     const Plan& plan = *plan_;
     Workspace workspace;
     workspace.plan_ = &plan;
-    workspace.inputs_.assign(plan.inputs.size(), 0.0);
+    workspace.variables_.assign(plan.inputs.size() + plan.outputs.size(), std::numeric_limits<double>::quiet_NaN());
+    std::fill_n(workspace.variables_.begin(), plan.inputs.size(), 0.0);
     workspace.memberships_.assign(plan.input_terms.size(), 0.0);
     workspace.stack_.assign(plan.max_stack, 0.0);
     workspace.term_degrees_.assign(plan.output_terms.size(), 0.0);
@@ -366,7 +367,10 @@ Workspace Engine::make_workspace() const {
 }
 
 void Workspace::reset_state() noexcept {
-    std::fill(previous_.begin(), previous_.end(), std::numeric_limits<double>::quiet_NaN());
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    std::fill(previous_.begin(), previous_.end(), kNaN);
+    // The outputs' part of variables_ (its inputs' part is rewritten by every evaluation).
+    std::fill(variables_.end() - static_cast<std::ptrdiff_t>(previous_.size()), variables_.end(), kNaN);
 }
 
 std::vector<double> Engine::evaluate(std::span<const double> inputs) const {

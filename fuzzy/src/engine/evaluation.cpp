@@ -17,7 +17,7 @@ bool Evaluation::fuzzify(std::span<const double> inputs, bool all_memberships) c
     const CompiledFuzzification& compiled = plan.fuzzification;
     const Term* const* terms = plan.input_terms.data();
     const std::size_t width = plan.max_terms_per_input;
-    double* stored = workspace.inputs_.data();
+    double* stored = workspace.variables_.data();
     double* memberships = workspace.memberships_.data();
     std::uint32_t* active_terms = workspace.active_terms_.data();
     double* active_degrees = workspace.active_degrees_.data();
@@ -122,7 +122,7 @@ double Evaluation::consequent_degree(const Plan::Consequent& consequent, double 
 }
 
 double Evaluation::consequent_value(const Plan::Consequent& consequent) const noexcept {
-    return consequent.is_constant ? consequent.constant : consequent.term->value(workspace.inputs_);
+    return consequent.is_constant ? consequent.constant : consequent.term->value(workspace.variables_);
 }
 
 double Evaluation::weighted_value(const Plan::Consequent& consequent, double degree) const noexcept {
@@ -139,7 +139,14 @@ void Evaluation::fire(const Plan::Block& block, const Plan::CompiledRule& rule,
         if (!(degree > 0.0)) continue;
         const Plan::Output& output = plan.outputs[consequent.output];
         if (output.weighted != nullptr) {
-            workspace.weighted_sums_[consequent.output] += degree * weighted_value(consequent, degree);
+            if (output.deferred) {
+                // z is computed by defuzzify(), once the outputs before this one have values.
+                std::size_t& count = workspace.activated_counts_[consequent.output];
+                workspace.activated_[output.activated_begin + count++] =
+                    ActivatedTerm{consequent.term, degree, block.implication};
+            } else {
+                workspace.weighted_sums_[consequent.output] += degree * weighted_value(consequent, degree);
+            }
             workspace.weight_sums_[consequent.output] += degree;
         } else if (output.merge_by_max) {
             double& merged = workspace.term_degrees_[consequent.term_slot];
@@ -433,11 +440,23 @@ double Evaluation::sampled_centroid(const Plan::Output& output,
     return moment / area;
 }
 
+double Evaluation::deferred_weighted_sum(std::size_t o) const noexcept {
+    const Plan::Output& output = plan.outputs[o];
+    const ActivatedTerm* segment = workspace.activated_.data() + output.activated_begin;
+    double sum = 0.0;
+    // In firing order, as fire() sums the other weighted outputs.
+    for (std::size_t k = 0; k < workspace.activated_counts_[o]; ++k) {
+        sum += segment[k].degree * segment[k].term->value(workspace.variables_);
+    }
+    return sum;
+}
+
 double Evaluation::defuzzify(std::size_t o) const noexcept {
     const Plan::Output& output = plan.outputs[o];
     double value = std::numeric_limits<double>::quiet_NaN();
     if (output.weighted != nullptr) {
-        value = output.weighted->combine(workspace.weighted_sums_[o], workspace.weight_sums_[o]);
+        const double weighted_sum = output.deferred ? deferred_weighted_sum(o) : workspace.weighted_sums_[o];
+        value = output.weighted->combine(weighted_sum, workspace.weight_sums_[o]);
     } else {
         const std::span<const ActivatedTerm> terms = activated(o);
         if (!terms.empty() && output.sample_count > 0) {
@@ -449,8 +468,7 @@ double Evaluation::defuzzify(std::size_t o) const noexcept {
     }
     if (std::isnan(value)) return fallback(o);
     if (output.lock_range) value = std::clamp(value, output.range.min, output.range.max);
-    if (output.lock_previous && std::isfinite(value)) workspace.previous_[o] = value;
-    return value;
+    return settle(o, value);
 }
 
 double Evaluation::fallback(std::size_t o) const noexcept {
@@ -459,7 +477,13 @@ double Evaluation::fallback(std::size_t o) const noexcept {
     if (output.lock_previous && !std::isnan(workspace.previous_[o])) value = workspace.previous_[o];
     // As fuzzylite, lock-range bounds whatever value the output takes, the default included.
     if (output.lock_range) value = std::clamp(value, output.range.min, output.range.max);
-    if (output.lock_previous && std::isfinite(value)) workspace.previous_[o] = value;
+    return settle(o, value);
+}
+
+double Evaluation::settle(std::size_t o, double value) const noexcept {
+    if (plan.outputs[o].lock_previous && std::isfinite(value)) workspace.previous_[o] = value;
+    // From here on this evaluation's Function consequents read this value for output o.
+    workspace.variables_[plan.inputs.size() + o] = value;
     return value;
 }
 

@@ -51,7 +51,13 @@ struct Evaluation {
     /// its activated terms.
     [[nodiscard]] double sampled_centroid(const Engine::Plan::Output& output,
                                           std::span<const ActivatedTerm> terms) const noexcept;
-    /// The crisp value of output `o` after all blocks ran.
+    /// Records `value` as output `o`'s value of this evaluation: its previous value when
+    /// lock-previous (and finite), and what Function consequents read from now on. Returns it.
+    double settle(std::size_t o, double value) const noexcept;
+    /// A deferred output's sum of degree x z over its fired consequents, z computed now.
+    [[nodiscard]] double deferred_weighted_sum(std::size_t o) const noexcept;
+    /// The crisp value of output `o` after all blocks ran; outputs are defuzzified in order,
+    /// each after the ones before it (a deferred output reads their values).
     [[nodiscard]] double defuzzify(std::size_t o) const noexcept;
     /// The activated terms of a Mamdani output (valid until the next reset).
     [[nodiscard]] std::span<const ActivatedTerm> activated(std::size_t o) const noexcept;

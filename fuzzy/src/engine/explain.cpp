@@ -43,7 +43,8 @@ Explanation Engine::explain(std::span<const double> inputs) const {
         evaluation.write_defaults(explanation.outputs);
         return explanation;
     }
-    explanation.inputs = workspace.inputs_;
+    explanation.inputs.assign(workspace.variables_.begin(),
+                              workspace.variables_.begin() + static_cast<std::ptrdiff_t>(plan.inputs.size()));
     evaluation.reset();
     std::vector<double> total_area(plan.outputs.size(), 0.0);
     // Each block through the general path (the same rules fire as on the grid), collecting
@@ -68,6 +69,14 @@ Explanation Engine::explain(std::span<const double> inputs) const {
             },
             &context);
     }
+    // A deferred output's consequent values depend on the outputs defuzzified before it, so
+    // they are computed just before that output is defuzzified (below).
+    struct Pending {
+        std::size_t fired, contribution;
+        const Plan::Consequent* consequent;
+        double degree;
+    };
+    std::vector<Pending> pending;
     for (const Fired& entry : fired_rules) {
         const std::size_t b = entry.block;
         const Plan::Block& block = plan.blocks[b];
@@ -86,7 +95,9 @@ Explanation Engine::explain(std::span<const double> inputs) const {
                 FiredRule::Contribution contribution;
                 contribution.output = consequent.output;
                 contribution.term = outputs()[consequent.output].terms[consequent.term_slot - output.term_begin].name;
-                if (output.weighted != nullptr) {
+                if (output.deferred) {
+                    pending.push_back({explanation.fired.size(), fired.contributions.size(), &consequent, degree});
+                } else if (output.weighted != nullptr) {
                     contribution.value = evaluation.weighted_value(consequent, degree);
                     contribution.share = degree * contribution.value;  // divided below
                 } else {
@@ -98,6 +109,15 @@ Explanation Engine::explain(std::span<const double> inputs) const {
                 fired.contributions.push_back(std::move(contribution));
             }
             explanation.fired.push_back(std::move(fired));
+    }
+    for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
+        for (const Pending& p : pending) {
+            if (p.consequent->output != o) continue;
+            FiredRule::Contribution& contribution = explanation.fired[p.fired].contributions[p.contribution];
+            contribution.value = evaluation.weighted_value(*p.consequent, p.degree);
+            contribution.share = p.degree * contribution.value;  // divided below
+        }
+        explanation.outputs[o] = evaluation.defuzzify(o);
     }
     for (FiredRule& fired : explanation.fired) {
         for (FiredRule::Contribution& contribution : fired.contributions) {
@@ -113,7 +133,6 @@ Explanation Engine::explain(std::span<const double> inputs) const {
             }
         }
     }
-    for (std::size_t o = 0; o < plan.outputs.size(); ++o) explanation.outputs[o] = evaluation.defuzzify(o);
     return explanation;
 }
 

@@ -6,6 +6,7 @@
 
 #include "fuzzy/defuzzifier/centroid.hpp"
 #include "fuzzy/term/constant.hpp"
+#include "fuzzy/term/function.hpp"
 
 namespace fuzzy {
 namespace {
@@ -180,7 +181,7 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         output.range = variable.range;
         output.lock_range = variable.lock_range;
         output.lock_previous = variable.lock_previous;
-        plan.lock_previous = plan.lock_previous || variable.lock_previous;
+        plan.stateful = plan.stateful || variable.lock_previous;
         output.default_value = variable.default_value;
         output.aggregation = variable.aggregation;
         output.defuzzifier = variable.defuzzifier.get();
@@ -189,7 +190,15 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         output.term_begin = plan.output_terms.size();
         for (const NamedTerm& term : variable.terms) plan.output_terms.push_back(term.shape.get());
         output.term_end = plan.output_terms.size();
-        output.merge_by_max = output.aggregation == SNorm::maximum();
+        for (const NamedTerm& term : variable.terms) {
+            const auto* function = dynamic_cast<const FunctionTerm*>(term.shape.get());
+            if (function == nullptr || !function->reads_outputs()) continue;
+            output.deferred = output.weighted != nullptr;
+            // outputs_read() is ascending: its last is the latest output read.
+            plan.stateful = plan.stateful || function->outputs_read().back() >= plan.outputs.size();
+        }
+        // A deferred output keeps every fired consequent (its segment holds one per consequent).
+        output.merge_by_max = output.aggregation == SNorm::maximum() && !output.deferred;
         plan.outputs.push_back(output);
     }
 
@@ -232,8 +241,8 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
             compiled_rule.consequent_end = to_u32(plan.consequents.size());
             if (compiled_rule.consequent_end - compiled_rule.consequent_begin == 1) {
                 const Plan::Consequent& only = plan.consequents[compiled_rule.consequent_begin];
-                if (plan.outputs[only.output].weighted != nullptr && only.is_constant &&
-                    only.hedge_begin == only.hedge_end) {
+                if (plan.outputs[only.output].weighted != nullptr && !plan.outputs[only.output].deferred &&
+                    only.is_constant && only.hedge_begin == only.hedge_end) {
                     compiled_rule.simple_output = static_cast<std::int32_t>(only.output);
                     compiled_rule.simple_value = only.constant;
                 }

@@ -27,6 +27,10 @@ struct Engine::Plan {
         const Defuzzifier* defuzzifier = nullptr;
         const WeightedDefuzzifier* weighted = nullptr;  // non-null for Sugeno outputs
         bool tsukamoto = false;  // weighted, with z = term->tsukamoto(degree, range)
+        // Weighted, with a term whose value reads outputs (a Function): its z can only be
+        // computed when this output is defuzzified, after the outputs declared before it. Its
+        // fired (term, degree) pairs go to its activated segment, and no fast path serves it.
+        bool deferred = false;
         std::size_t term_begin = 0, term_end = 0;       // into output_terms / term_degrees
         // Maximum aggregation with one implication operator: rules that imply the same term
         // can be merged by their highest degree, since every t-norm is monotone.
@@ -108,7 +112,10 @@ struct Engine::Plan {
     std::size_t max_block_rules = 0;
     // Some antecedent tests an output: every fired consequent records its term's degree.
     bool chained = false;
-    bool lock_previous = false;  // some output keeps its previous value
+    // An evaluation may depend on the previous one through the workspace: some output is
+    // lock-previous, or some Function consequent reads an output not defuzzified before its
+    // own (itself or a later one), which still holds the previous evaluation's value.
+    bool stateful = false;
     /// Piecewise-linear inputs fuzzified from precomputed breakpoints (engine/fuzzification.hpp).
     CompiledFuzzification fuzzification;
     /// Some block runs the flat rule loop, which reads every membership slot; when all blocks

@@ -779,12 +779,13 @@ private:
 
     std::shared_ptr<const Term> build_shape(const RawTerm& raw, std::size_t input_count) const {
         if (raw.type_name == "Function") {
-            std::vector<std::string> input_names;
+            std::vector<std::string> input_names, output_names;
             for (const RawVariable& variable : variables_) {
-                if (!variable.output) input_names.push_back(variable.name.text);
+                (variable.output ? output_names : input_names).push_back(variable.name.text);
             }
             TermContext context;
             context.input_names = input_names;
+            context.output_names = output_names;
             context.formula = raw.formula;
             try {
                 return make_term("Function", {}, 1.0, context);

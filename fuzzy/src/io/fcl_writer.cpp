@@ -97,11 +97,11 @@ std::string comment(std::string_view text) {
 void line(std::string& out, std::string_view text) { out.append(kIndent).append(text).append("\n"); }
 
 void write_terms(std::string& out, const std::vector<NamedTerm>& terms, const std::string& source,
-                 std::span<const std::string> input_names) {
+                 std::span<const std::string> input_names, std::span<const std::string> output_names) {
     for (const NamedTerm& named : terms) {
         const Term& term = *named.shape;
         if (const auto* function = dynamic_cast<const FunctionTerm*>(&term)) {
-            line(out, "TERM " + named.name + " := Function " + function->canonical_formula(input_names) + ";");
+            line(out, "TERM " + named.name + " := Function " + function->canonical_formula(input_names, output_names) + ";");
             continue;
         }
         const std::string_view type = term.type_name();
@@ -152,6 +152,8 @@ std::string to_fcl(const Engine& engine) {
     const std::vector<OutputVariable>& outputs = engine.outputs();
     std::vector<std::string> input_names;
     for (const InputVariable& input : inputs) input_names.push_back(input.name);
+    std::vector<std::string> output_names;
+    for (const OutputVariable& output : outputs) output_names.push_back(output.name);
     std::string out;
     out += "FUNCTION_BLOCK " + engine.name() + "\n";
     if (!engine.description().empty()) out += comment(engine.description()) + "\n";
@@ -166,7 +168,7 @@ std::string to_fcl(const Engine& engine) {
         out += "\nFUZZIFY " + input.name + "\n";
         if (!input.description.empty()) line(out, comment(input.description));
         line(out, "RANGE := (" + format_number(input.range.min) + " .. " + format_number(input.range.max) + ");");
-        write_terms(out, input.terms, source, input_names);
+        write_terms(out, input.terms, source, input_names, output_names);
         // Not in fuzzylite 6's FCL (it rejects LOCK here), but dropping it would change the outputs.
         if (input.lock_range) line(out, "LOCK : RANGE;");
         out += "END_FUZZIFY\n";
@@ -176,7 +178,7 @@ std::string to_fcl(const Engine& engine) {
         out += "\nDEFUZZIFY " + output.name + "\n";
         if (!output.description.empty()) line(out, comment(output.description));
         line(out, "RANGE := (" + format_number(output.range.min) + " .. " + format_number(output.range.max) + ");");
-        write_terms(out, output.terms, source, input_names);
+        write_terms(out, output.terms, source, input_names, output_names);
         if (!output.defuzzifier) throw Error(source, "", "cannot write output '" + output.name + "' as FCL: no defuzzifier");
         line(out, "METHOD : " + method(*output.defuzzifier, output.name, source) + ";");
         // Sugeno outputs have no fuzzy set to aggregate; fuzzylite writes no ACCU for them.

@@ -518,8 +518,14 @@ private:
 
     // ---- building ----------------------------------------------------------------------
 
+    /// The engine's variable names, inputs and outputs each in declaration order (a Function
+    /// may name any of them).
+    struct VariableNames {
+        std::vector<std::string> inputs, outputs;
+    };
+
     std::vector<NamedTerm> build_terms(const RawVariable& variable, const std::string& pointer,
-                                       std::span<const std::string> input_names) {
+                                       const VariableNames& names) {
         std::vector<NamedTerm> terms;
         std::map<std::string, std::size_t, std::less<>> seen;
         for (std::size_t t = 0; t < variable.terms.size(); ++t) {
@@ -534,7 +540,7 @@ private:
                      "duplicate term name '" + raw.name.text + "' in variable '" + variable.name.text +
                          "' (first at line " + std::to_string(it->second) + ")");
             }
-            terms.push_back({raw.name.text, build_shape(raw, input_names)});
+            terms.push_back({raw.name.text, build_shape(raw, names)});
         }
         return terms;
     }
@@ -560,12 +566,12 @@ private:
         }
     }
 
-    std::shared_ptr<const Term> build_shape(const RawTerm& raw, std::span<const std::string> input_names) {
+    std::shared_ptr<const Term> build_shape(const RawTerm& raw, const VariableNames& names) {
         // check_term_type() made sure the type is one of fuzzylite's and one of ours.
         const auto fuzzylite = std::find_if(kFuzzyliteTerms.begin(), kFuzzyliteTerms.end(),
                                             [&](const FuzzyliteTerm& t) { return t.name == raw.type.text; });
-        if (fuzzylite->name == "Function") return build_function(raw, input_names);
-        const std::size_t input_count = input_names.size();
+        if (fuzzylite->name == "Function") return build_function(raw, names);
+        const std::size_t input_count = names.inputs.size();
         std::vector<double> values;
         for (std::size_t p = 0; p < raw.parameters.size(); ++p) {
             values.push_back(number(raw.line, raw.parameters[p], "parameter " + std::to_string(p + 1) + " of " + raw.type.text));
@@ -613,10 +619,11 @@ private:
     }
 
     /// A Function's formula is the rest of the line; its errors point into it.
-    std::shared_ptr<const Term> build_function(const RawTerm& raw, std::span<const std::string> input_names) {
+    std::shared_ptr<const Term> build_function(const RawTerm& raw, const VariableNames& names) {
         const std::size_t first_column = raw.parameters.empty() ? raw.type.column : raw.parameters[0].column;
         TermContext context;
-        context.input_names = input_names;
+        context.input_names = names.inputs;
+        context.output_names = names.outputs;
         context.formula = raw.rest;
         if (raw.rest.empty()) fail(raw.line, raw.type.column + raw.type.text.size(), "expected a formula after Function");
         try {
@@ -631,18 +638,7 @@ private:
                 const char* end = detail.data() + detail.size();
                 const auto [ptr, ec] = std::from_chars(begin, end, column);
                 if (ec == std::errc() && ptr + 2 <= end && ptr[0] == ':' && ptr[1] == ' ') {
-                    const std::string rest(ptr + 2, end);
-                    // fuzzylite lets a Function read output variables; we do not (yet).
-                    for (const RawVariable& variable : variables_) {
-                        if (!variable.output) continue;
-                        const std::string name = "found '" + variable.name.text + "'";
-                        if (rest.size() >= name.size() && rest.compare(rest.size() - name.size(), name.size(), name) == 0) {
-                            fail(raw.line, first_column + column - 1,
-                                 "'" + variable.name.text + "' is an output variable: a Function reading "
-                                 "outputs (a chained engine) is not supported yet");
-                        }
-                    }
-                    fail(raw.line, first_column + column - 1, rest);
+                    fail(raw.line, first_column + column - 1, std::string(ptr + 2, end));
                 }
             }
             fail(raw.line, first_column, detail);
@@ -731,9 +727,9 @@ private:
         locations_.emplace_back("/outputs", root);
         locations_.emplace_back("/rule_blocks", root);
 
-        std::vector<std::string> input_names;
+        VariableNames variable_names;
         for (const RawVariable& variable : variables_) {
-            if (!variable.output) input_names.push_back(variable.name.text);
+            (variable.output ? variable_names.outputs : variable_names.inputs).push_back(variable.name.text);
         }
 
         std::map<std::string, std::size_t, std::less<>> names;  // variable name -> line
@@ -761,7 +757,7 @@ private:
                 input.description = variable.description;
                 input.range = *variable.range;
                 input.lock_range = variable.lock_range;
-                input.terms = build_terms(variable, pointer, input_names);
+                input.terms = build_terms(variable, pointer, variable_names);
                 definition.inputs.push_back(std::move(input));
                 continue;
             }
@@ -775,7 +771,7 @@ private:
             if (variable.default_line != 0) locations_.emplace_back(pointer + "/default", at(variable.default_line, 1));
             locations_.emplace_back(pointer + "/defuzzifier",
                                     at(variable.defuzzifier_line != 0 ? variable.defuzzifier_line : variable.line, 1));
-            output.terms = build_terms(variable, pointer, input_names);
+            output.terms = build_terms(variable, pointer, variable_names);
             output.defuzzifier = build_defuzzifier(variable);
             if (variable.aggregation) {
                 output.aggregation = *variable.aggregation;

@@ -144,12 +144,12 @@ void property(std::string& out, std::string_view key, std::string_view value) {
 }
 
 void write_terms(std::string& out, const std::vector<NamedTerm>& terms, const std::string& source,
-                 std::span<const std::string> input_names) {
+                 std::span<const std::string> input_names, std::span<const std::string> output_names) {
     for (const NamedTerm& named : terms) {
         const Term& term = *named.shape;
         std::string value = named.name;
         if (const auto* function = dynamic_cast<const FunctionTerm*>(&term)) {
-            property(out, "term", value + " Function " + function->canonical_formula(input_names));
+            property(out, "term", value + " Function " + function->canonical_formula(input_names, output_names));
             continue;
         }
         value.append(" ").append(fuzzylite_name(term.type_name(), kTerms, "term type", source));
@@ -219,9 +219,11 @@ std::string to_fll(const Engine& engine) {
         rename_terms(output);
     }
 
-    // A Function's formula names inputs by index, so it is written with the new names.
+    // A Function's formula names variables by index, so it is written with the new names.
     std::vector<std::string> input_names;
     for (const InputVariable& input : inputs) input_names.push_back(input.name);
+    std::vector<std::string> output_names;
+    for (const OutputVariable& output : outputs) output_names.push_back(output.name);
 
     std::string out;
     std::set<std::string> engine_names;
@@ -234,7 +236,7 @@ std::string to_fll(const Engine& engine) {
         property(out, "enabled", "true");
         property(out, "range", format_number(input.range.min) + ' ' + format_number(input.range.max));
         property(out, "lock-range", input.lock_range ? "true" : "false");
-        write_terms(out, input.terms, source, input_names);
+        write_terms(out, input.terms, source, input_names, output_names);
     }
 
     for (const OutputVariable& output : outputs) {
@@ -252,7 +254,7 @@ std::string to_fll(const Engine& engine) {
                  output.defuzzifier ? defuzzifier_line(*output.defuzzifier, source) : "none");
         property(out, "default", format_number(output.default_value));
         property(out, "lock-previous", output.lock_previous ? "true" : "false");
-        write_terms(out, output.terms, source, input_names);
+        write_terms(out, output.terms, source, input_names, output_names);
     }
 
     std::set<std::string> block_names;

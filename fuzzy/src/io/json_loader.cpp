@@ -37,7 +37,13 @@ Range read_range(const JsonNode& node) {
     return Range{node.at(std::size_t{0}).as_number(), node.at(std::size_t{1}).as_number()};
 }
 
-std::vector<NamedTerm> read_terms(const JsonNode& node, std::span<const std::string> input_names) {
+/// The engine's variable names, inputs and outputs each in declaration order (a Function may
+/// name any of them, also ones declared after its own variable).
+struct VariableNames {
+    std::vector<std::string> inputs, outputs;
+};
+
+std::vector<NamedTerm> read_terms(const JsonNode& node, const VariableNames& names) {
     std::vector<NamedTerm> terms;
     const std::size_t count = node.array_size();
     for (std::size_t t = 0; t < count; ++t) {
@@ -68,7 +74,8 @@ std::vector<NamedTerm> read_terms(const JsonNode& node, std::span<const std::str
             term.at("formula").fail("only a Function term has a formula");
         }
         TermContext context;
-        context.input_names = input_names;
+        context.input_names = names.inputs;
+        context.output_names = names.outputs;
         context.formula = formula;
         const auto build = [&] { return make_term(type_name, values, height, context); };
         // Unknown types point at "type", bad parameters at "parameters" (a Function's at "formula").
@@ -123,7 +130,7 @@ std::shared_ptr<const Defuzzifier> read_defuzzifier(const JsonNode& node) {
     return defuzzifier;
 }
 
-InputVariable read_input(const JsonNode& node, std::span<const std::string> input_names) {
+InputVariable read_input(const JsonNode& node, const VariableNames& names) {
     node.expect_object({"name", "unit", "range", "lock_range", "terms"});
     InputVariable input;
     input.name = node.at("name").as_string();
@@ -131,11 +138,11 @@ InputVariable read_input(const JsonNode& node, std::span<const std::string> inpu
     input.description = node.string_or("description", "");
     input.range = read_range(node.at("range"));
     input.lock_range = node.bool_or("lock_range", false);
-    input.terms = read_terms(node.at("terms"), input_names);
+    input.terms = read_terms(node.at("terms"), names);
     return input;
 }
 
-OutputVariable read_output(const JsonNode& node, std::span<const std::string> input_names) {
+OutputVariable read_output(const JsonNode& node, const VariableNames& names) {
     node.expect_object({"name", "unit", "range", "lock_range", "lock_previous", "default", "aggregation", "defuzzifier", "terms"});
     OutputVariable output;
     output.name = node.at("name").as_string();
@@ -152,7 +159,7 @@ OutputVariable read_output(const JsonNode& node, std::span<const std::string> in
         output.aggregation = at_node(aggregation, [&] { return find_snorm(aggregation.as_string()); });
     }
     output.defuzzifier = read_defuzzifier(node.at("defuzzifier"));
-    output.terms = node.has("terms") ? read_terms(node.at("terms"), input_names) : std::vector<NamedTerm>{};
+    output.terms = node.has("terms") ? read_terms(node.at("terms"), names) : std::vector<NamedTerm>{};
     return output;
 }
 
@@ -410,16 +417,23 @@ EngineDefinition read_definition(const nlohmann::json& document, const std::stri
     definition.description = root.string_or("description", "");
     const JsonNode inputs = root.at("inputs");
     const std::size_t input_count = inputs.array_size();
-    // Names first: a Function term may refer to any input, also to later ones.
-    std::vector<std::string> input_names;
+    // Names first: a Function term may refer to any variable, also to later ones.
+    VariableNames names;
     for (std::size_t i = 0; i < input_count; ++i) {
         const JsonNode input = inputs.at(i);
-        input_names.push_back(input.has("name") ? input.at("name").as_string() : std::string());
+        names.inputs.push_back(input.has("name") ? input.at("name").as_string() : std::string());
     }
-    for (std::size_t i = 0; i < input_count; ++i) definition.inputs.push_back(read_input(inputs.at(i), input_names));
+    // Leniently: the outputs are checked when they are read, after the inputs.
+    if (root.has("outputs") && root.value().at("outputs").is_array()) {
+        for (const nlohmann::json& output : root.value().at("outputs")) {
+            const bool named = output.is_object() && output.contains("name") && output.at("name").is_string();
+            names.outputs.push_back(named ? output.at("name").get<std::string>() : std::string());
+        }
+    }
+    for (std::size_t i = 0; i < input_count; ++i) definition.inputs.push_back(read_input(inputs.at(i), names));
     const JsonNode outputs = root.at("outputs");
     const std::size_t output_count = outputs.array_size();
-    for (std::size_t o = 0; o < output_count; ++o) definition.outputs.push_back(read_output(outputs.at(o), input_names));
+    for (std::size_t o = 0; o < output_count; ++o) definition.outputs.push_back(read_output(outputs.at(o), names));
     const JsonNode blocks = root.at("rule_blocks");
     const std::size_t block_count = blocks.array_size();
     for (std::size_t b = 0; b < block_count; ++b) definition.rule_blocks.push_back(read_block(blocks.at(b), definition));

@@ -15,7 +15,7 @@ namespace fuzzy {
 namespace {
 
 enum Op : std::uint8_t {
-    kNumber, kX, kInput,
+    kNumber, kX, kVariable,
     kAdd, kSubtract, kMultiply, kDivide, kModulo, kPower, kNegate,
     // one argument
     kAbs, kAcos, kAcosh, kAsin, kAsinh, kAtan, kAtanh, kCeil, kCos, kCosh, kExp, kFloor, kLog,
@@ -69,8 +69,8 @@ struct Token {
 
 class Compiler {
 public:
-    Compiler(std::string_view formula, std::span<const std::string> inputs)
-        : formula_(formula), inputs_(inputs) {}
+    Compiler(std::string_view formula, std::span<const std::string> inputs, std::span<const std::string> outputs)
+        : formula_(formula), inputs_(inputs), outputs_(outputs) {}
 
     std::vector<FunctionTerm::Instruction> compile() {
         if (formula_.size() > FunctionTerm::kMaxLength) {
@@ -87,7 +87,7 @@ public:
     }
 
     bool uses_x() const { return uses_x_; }
-    bool uses_inputs() const { return uses_inputs_; }
+    bool uses_variables() const { return uses_variables_; }
 
 private:
     // sum := product (("+" | "-") product)*
@@ -171,11 +171,13 @@ private:
             parse_call(name);
             return;
         }
-        // Input variables shadow x and the constants, as the engine's variables do in fuzzylite.
-        for (std::size_t i = 0; i < inputs_.size(); ++i) {
-            if (inputs_[i] == name.text) {
-                uses_inputs_ = true;
-                emit(kInput, static_cast<std::uint32_t>(i));
+        // The engine's variables shadow x and the constants, as in fuzzylite; their indices
+        // run over the inputs, then the outputs.
+        for (std::size_t i = 0; i < inputs_.size() + outputs_.size(); ++i) {
+            const std::string& variable = i < inputs_.size() ? inputs_[i] : outputs_[i - inputs_.size()];
+            if (variable == name.text) {
+                uses_variables_ = true;
+                emit(kVariable, static_cast<std::uint32_t>(i));
                 return;
             }
         }
@@ -189,6 +191,7 @@ private:
         } else {
             std::string known = "x";
             for (const std::string& input : inputs_) known += ", " + input;
+            for (const std::string& output : outputs_) known += ", " + output;
             error(name.column, "a variable (known: " + known + "; constants: pi, e), found '" +
                                    std::string(name.text) + "'");
         }
@@ -228,7 +231,7 @@ private:
         instruction.op = op;
         instruction.index = index;
         int effect = 0;
-        if (op == kX || op == kInput) {
+        if (op == kX || op == kVariable) {
             effect = +1;
         } else if ((op >= kAdd && op <= kPower) || op >= kAtan2) {
             effect = -1;
@@ -340,33 +343,42 @@ private:
 
     std::string_view formula_;
     std::span<const std::string> inputs_;
+    std::span<const std::string> outputs_;
     std::size_t position_ = 0;
     Token token_;
     std::size_t depth_ = 0;
     std::size_t stack_ = 0;
     bool uses_x_ = false;
-    bool uses_inputs_ = false;
+    bool uses_variables_ = false;
     std::vector<FunctionTerm::Instruction> code_;
 };
 
 }  // namespace
 
-FunctionTerm::FunctionTerm(std::string formula, std::vector<Instruction> code, bool uses_x)
-    : formula_(std::move(formula)), code_(std::move(code)), uses_x_(uses_x) {}
-
-std::shared_ptr<const Term> FunctionTerm::create(std::string_view formula,
-                                                 std::span<const std::string> input_names) {
-    Compiler compiler(formula, input_names);
-    std::vector<Instruction> code = compiler.compile();
-    if (compiler.uses_x() && compiler.uses_inputs()) {
-        // membership(x) has no inputs to read and value(inputs) has no x.
-        detail::parameter_error("column 1: expected a formula of either x (a membership function) or "
-                                "the input variables (a Takagi-Sugeno consequent), not both");
+FunctionTerm::FunctionTerm(std::string formula, std::vector<Instruction> code, bool uses_x, std::size_t input_count)
+    : formula_(std::move(formula)), code_(std::move(code)), uses_x_(uses_x), input_count_(input_count) {
+    for (const Instruction& in : code_) {
+        if (in.op == kVariable && in.index >= input_count_) outputs_read_.push_back(in.index - input_count_);
     }
-    return std::make_shared<FunctionTerm>(std::string(formula), std::move(code), compiler.uses_x());
+    std::sort(outputs_read_.begin(), outputs_read_.end());
+    outputs_read_.erase(std::unique(outputs_read_.begin(), outputs_read_.end()), outputs_read_.end());
 }
 
-double FunctionTerm::evaluate(double x, std::span<const double> inputs) const noexcept {
+std::shared_ptr<const Term> FunctionTerm::create(std::string_view formula,
+                                                 std::span<const std::string> input_names,
+                                                 std::span<const std::string> output_names) {
+    Compiler compiler(formula, input_names, output_names);
+    std::vector<Instruction> code = compiler.compile();
+    if (compiler.uses_x() && compiler.uses_variables()) {
+        // membership(x) has no variables to read and value(variables) has no x.
+        detail::parameter_error("column 1: expected a formula of either x (a membership function) or "
+                                "the engine's variables (a Takagi-Sugeno consequent), not both");
+    }
+    return std::make_shared<FunctionTerm>(std::string(formula), std::move(code), compiler.uses_x(),
+                                          input_names.size());
+}
+
+double FunctionTerm::evaluate(double x, std::span<const double> variables) const noexcept {
     std::array<double, kMaxStack> stack{};
     std::size_t top = 0;  // values on the stack; compile() proved it never exceeds kMaxStack
     for (const Instruction& in : code_) {
@@ -379,8 +391,8 @@ double FunctionTerm::evaluate(double x, std::span<const double> inputs) const no
             stack[top++] = x;
             continue;
         }
-        if (op == kInput) {
-            stack[top++] = in.index < inputs.size() ? inputs[in.index] : std::numeric_limits<double>::quiet_NaN();
+        if (op == kVariable) {
+            stack[top++] = in.index < variables.size() ? variables[in.index] : std::numeric_limits<double>::quiet_NaN();
             continue;
         }
         if (op >= kAdd && op <= kPower) {
@@ -443,7 +455,15 @@ double FunctionTerm::evaluate(double x, std::span<const double> inputs) const no
     return top == 1 ? stack[0] : std::numeric_limits<double>::quiet_NaN();
 }
 
-std::string FunctionTerm::canonical_formula(std::span<const std::string> input_names) const {
+std::string FunctionTerm::canonical_formula(std::span<const std::string> input_names,
+                                            std::span<const std::string> output_names) const {
+    const auto name_of = [&](std::size_t index) {
+        if (index < input_count_) {
+            return index < input_names.size() ? input_names[index] : "input" + std::to_string(index);
+        }
+        const std::size_t output = index - input_count_;
+        return output < output_names.size() ? output_names[output] : "output" + std::to_string(output);
+    };
     std::vector<std::string> stack;
     const auto pop = [&stack] {
         std::string top = std::move(stack.back());
@@ -459,8 +479,8 @@ std::string FunctionTerm::canonical_formula(std::span<const std::string> input_n
             stack.emplace_back(buffer.data(), result.ec == std::errc() ? result.ptr : buffer.data());
         } else if (op == kX) {
             stack.emplace_back("x");
-        } else if (op == kInput) {
-            stack.emplace_back(in.index < input_names.size() ? input_names[in.index] : "input" + std::to_string(in.index));
+        } else if (op == kVariable) {
+            stack.push_back(name_of(in.index));
         } else if (op >= kAdd && op <= kPower) {
             const std::string b = pop();
             const std::string a = pop();
@@ -490,9 +510,9 @@ double FunctionTerm::membership(double x) const noexcept {
     return std::clamp(degree, 0.0, 1.0);
 }
 
-double FunctionTerm::value(std::span<const double> inputs) const noexcept {
+double FunctionTerm::value(std::span<const double> variables) const noexcept {
     if (uses_x_) return std::numeric_limits<double>::quiet_NaN();
-    return evaluate(std::numeric_limits<double>::quiet_NaN(), inputs);
+    return evaluate(std::numeric_limits<double>::quiet_NaN(), variables);
 }
 
 }  // namespace fuzzy

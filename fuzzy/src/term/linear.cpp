@@ -20,10 +20,11 @@ double LinearTerm::membership(double) const noexcept {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-double LinearTerm::value(std::span<const double> inputs) const noexcept {
+double LinearTerm::value(std::span<const double> variables) const noexcept {
     double result = coefficients_.back();
-    const std::size_t n = std::min(inputs.size(), coefficients_.size() - 1);
-    for (std::size_t i = 0; i < n; ++i) result += coefficients_[i] * inputs[i];
+    // One coefficient per input: the outputs that follow the inputs are never read.
+    const std::size_t n = std::min(variables.size(), coefficients_.size() - 1);
+    for (std::size_t i = 0; i < n; ++i) result += coefficients_[i] * variables[i];
     return result;
 }
 

@@ -56,7 +56,7 @@ std::shared_ptr<const Term> linear(std::span<const double> p, double h, const Te
 std::shared_ptr<const Term> function(std::span<const double> p, double h, const TermContext& context) {
     if (!p.empty()) detail::parameter_error("Function takes a formula, not parameters");
     if (h != 1.0) detail::parameter_error("Function terms take no height");
-    return FunctionTerm::create(context.formula, context.input_names);
+    return FunctionTerm::create(context.formula, context.input_names, context.output_names);
 }
 
 struct TermType {

@@ -24,7 +24,9 @@ public:
     [[nodiscard]] double membership(double x) const noexcept override;
     [[nodiscard]] std::vector<double> parameters() const override;
     [[nodiscard]] bool is_sugeno() const noexcept override { return true; }
-    [[nodiscard]] double value(std::span<const double> inputs) const noexcept override;
+    /// Reads the first n values of `variables` (the inputs); the outputs after them are
+    /// ignored, and missing inputs count as 0.
+    [[nodiscard]] double value(std::span<const double> variables) const noexcept override;
 
 private:
     std::vector<double> coefficients_;
