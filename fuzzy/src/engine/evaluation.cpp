@@ -440,6 +440,14 @@ double Evaluation::sampled_centroid(const Plan::Output& output,
     return moment / area;
 }
 
+// Defined before its callers so that it is inlined: it runs once per output and evaluation.
+inline double Evaluation::settle(const Plan::Output& output, std::size_t o, double value) const noexcept {
+    if (output.lock_previous && std::isfinite(value)) workspace.previous_[o] = value;
+    // From here on this evaluation's Function consequents read this value for output o.
+    if (plan.reads_outputs) workspace.variables_[plan.inputs.size() + o] = value;
+    return value;
+}
+
 double Evaluation::deferred_weighted_sum(std::size_t o) const noexcept {
     const Plan::Output& output = plan.outputs[o];
     const ActivatedTerm* segment = workspace.activated_.data() + output.activated_begin;
@@ -468,7 +476,7 @@ double Evaluation::defuzzify(std::size_t o) const noexcept {
     }
     if (std::isnan(value)) return fallback(o);
     if (output.lock_range) value = std::clamp(value, output.range.min, output.range.max);
-    return settle(o, value);
+    return settle(output, o, value);
 }
 
 double Evaluation::fallback(std::size_t o) const noexcept {
@@ -477,14 +485,7 @@ double Evaluation::fallback(std::size_t o) const noexcept {
     if (output.lock_previous && !std::isnan(workspace.previous_[o])) value = workspace.previous_[o];
     // As fuzzylite, lock-range bounds whatever value the output takes, the default included.
     if (output.lock_range) value = std::clamp(value, output.range.min, output.range.max);
-    return settle(o, value);
-}
-
-double Evaluation::settle(std::size_t o, double value) const noexcept {
-    if (plan.outputs[o].lock_previous && std::isfinite(value)) workspace.previous_[o] = value;
-    // From here on this evaluation's Function consequents read this value for output o.
-    workspace.variables_[plan.inputs.size() + o] = value;
-    return value;
+    return settle(output, o, value);
 }
 
 void Evaluation::write_defaults(std::span<double> outputs) const noexcept {

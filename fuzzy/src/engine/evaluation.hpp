@@ -52,8 +52,9 @@ struct Evaluation {
     [[nodiscard]] double sampled_centroid(const Engine::Plan::Output& output,
                                           std::span<const ActivatedTerm> terms) const noexcept;
     /// Records `value` as output `o`'s value of this evaluation: its previous value when
-    /// lock-previous (and finite), and what Function consequents read from now on. Returns it.
-    double settle(std::size_t o, double value) const noexcept;
+    /// lock-previous (and finite), and, in an engine whose Function terms read outputs, what
+    /// they read from now on. Returns it.
+    double settle(const Engine::Plan::Output& output, std::size_t o, double value) const noexcept;
     /// A deferred output's sum of degree x z over its fired consequents, z computed now.
     [[nodiscard]] double deferred_weighted_sum(std::size_t o) const noexcept;
     /// The crisp value of output `o` after all blocks ran; outputs are defuzzified in order,

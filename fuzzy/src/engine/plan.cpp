@@ -194,6 +194,7 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
             const auto* function = dynamic_cast<const FunctionTerm*>(term.shape.get());
             if (function == nullptr || !function->reads_outputs()) continue;
             output.deferred = output.weighted != nullptr;
+            plan.reads_outputs = true;
             // outputs_read() is ascending: its last is the latest output read.
             plan.stateful = plan.stateful || function->outputs_read().back() >= plan.outputs.size();
         }

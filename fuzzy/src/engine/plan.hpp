@@ -116,6 +116,9 @@ struct Engine::Plan {
     // lock-previous, or some Function consequent reads an output not defuzzified before its
     // own (itself or a later one), which still holds the previous evaluation's value.
     bool stateful = false;
+    // Some Function term reads outputs: each output's value is stored in the workspace as it
+    // is defuzzified (Workspace::variables_).
+    bool reads_outputs = false;
     /// Piecewise-linear inputs fuzzified from precomputed breakpoints (engine/fuzzification.hpp).
     CompiledFuzzification fuzzification;
     /// Some block runs the flat rule loop, which reads every membership slot; when all blocks
