@@ -108,11 +108,7 @@ const Example kExamples[] = {
     {"tsukamoto/tsukamoto", 1e-9, "9-decimal .fld; Tsukamoto (COGS over monotonic terms), slopes < 1", nullptr},
     {"mamdani/AllTerms", 5e-3, "FCL has no resolution: Centroid 100, the .fld's 200 (fuzzylite on the FCL: 4.7e-03)", nullptr},
     {"mamdani/octave/investment_portfolio", 1e-3, "FCL has no resolution: Centroid 100, the .fld's 200 (fuzzylite on the FCL: 9.1e-04)", nullptr},
-    // Unsupported, as in FLL: the table stays honest by asserting the exact error.
-
-
-    // NC (lock-previous) loads; diffFx's Function reads the outputs outputFx and trueFx.
-    {"takagi-sugeno/approximation", -1, "52:25", "column 6: expected a variable (known: x, inputX; constants: pi, e), found 'outputFx'"},
+    {"takagi-sugeno/approximation", 2e-9, "9-decimal .fld; Functions reading outputs, NC (lock-previous); slopes < 0.9", nullptr},
     {"takagi-sugeno/octave/sugeno_tip_calculator", 1e-5, "cumulative consequent hedges; activations below 1e-6 fire here, not in fuzzylite (rule 10 reaches 9.9e-7: up to 4.6e-6)", nullptr},
 };
 
