@@ -68,14 +68,22 @@ std::string random_term(std::mt19937_64& rng, bool smooth, std::vector<double>& 
     return text + "]}";
 }
 
-RandomEngine random_engine(std::mt19937_64& rng) {
+// The shape of the random engines: inputs in [1, max_inputs], terms per input in
+// [min_terms, min_terms + term_spread).
+struct EngineShape {
+    std::size_t max_inputs = 4;
+    std::size_t min_terms = 2;
+    std::size_t term_spread = 4;
+};
+
+RandomEngine random_engine(std::mt19937_64& rng, EngineShape shape = {}) {
     RandomEngine engine;
-    const std::size_t inputs = 1 + rng() % 4;
+    const std::size_t inputs = 1 + rng() % shape.max_inputs;
     const bool mamdani = rng() % 3 == 0;  // a second, Mamdani output besides the Sugeno one
     std::vector<std::size_t> term_counts;
     std::string fast_inputs, plain_inputs;
     for (std::size_t i = 0; i < inputs; ++i) {
-        const std::size_t terms = 2 + rng() % 4;
+        const std::size_t terms = shape.min_terms + rng() % shape.term_spread;
         term_counts.push_back(terms);
         const bool smooth_input = rng() % 4 == 0;
         std::vector<double> xs;
@@ -149,6 +157,49 @@ bool same(double a, double b, double tolerance) {
     return std::abs(a - b) <= tolerance;
 }
 
+// Evaluates both engines of `definition` on `rows` random inputs and requires the same
+// outputs. Inputs: exact vertices (where pieces meet and sets jump) and, with `neighbours`,
+// the doubles next to them (where the bucket scan stops one breakpoint earlier or later),
+// values out of range, +-infinity, NaN, and uniform values.
+// Neighbours only when asked: one ulp from a vertex a term can be a few ulps above 0, where
+// the plain membership() of some shapes (Discrete, interpolating y0 + dy * t) loses all its
+// digits to cancellation, so that a weighted average of such degrees is not a fair reference.
+void check_against_plain(std::mt19937_64& rng, const RandomEngine& definition, int rows, bool neighbours = false) {
+    const fuzzy::Engine fast = fuzzy::load_engine_from_string(definition.fast);
+    const fuzzy::Engine plain = fuzzy::load_engine_from_string(definition.plain);
+    fuzzy::Workspace fast_workspace = fast.make_workspace();
+    fuzzy::Workspace plain_workspace = plain.make_workspace();
+    const std::size_t inputs = fast.inputs().size();
+    std::vector<double> fast_out(fast.outputs().size()), plain_out(plain.outputs().size());
+    for (int row = 0; row < rows; ++row) {
+        std::vector<double> x(inputs);
+        for (std::size_t i = 0; i < inputs; ++i) {
+            const std::vector<double>& vertices = definition.vertices[i];
+            const double vertex = vertices.empty() ? 5.0 : vertices[rng() % vertices.size()];
+            const unsigned kind = static_cast<unsigned>(rng() % 12);
+            switch (neighbours || (kind != 3 && kind != 4) ? kind : 0) {
+                case 0: case 1: case 2: x[i] = vertex; break;  // exact vertices
+                case 3: x[i] = std::nextafter(vertex, -kInf); break;
+                case 4: x[i] = std::nextafter(vertex, kInf); break;
+                case 5: x[i] = std::uniform_real_distribution<double>(-5, 15)(rng); break;  // out of range
+                case 6: x[i] = row % 7 == 0 ? kNaN : (rng() % 2 ? kInf : -kInf); break;
+                default: x[i] = std::uniform_real_distribution<double>(0, 10)(rng); break;
+            }
+        }
+        fast.evaluate(x, fast_out, fast_workspace);
+        plain.evaluate(x, plain_out, plain_workspace);
+        for (std::size_t o = 0; o < fast_out.size(); ++o) {
+            std::ostringstream row_inputs;
+            row_inputs.precision(17);
+            for (const double value : x) row_inputs << value << ' ';
+            INFO("row " << row << " inputs " << row_inputs.str() << "output " << o << " fast " << fast_out[o]
+                        << " plain " << plain_out[o]);
+            // Mamdani outputs integrate the same set sampled at the same points.
+            REQUIRE(same(fast_out[o], plain_out[o], 1e-12));
+        }
+    }
+}
+
 }  // namespace
 
 TEST_CASE("Fast paths equal the plain evaluation on random engines and inputs", "[engine][fast][grid]") {
@@ -156,34 +207,66 @@ TEST_CASE("Fast paths equal the plain evaluation on random engines and inputs", 
     for (int trial = 0; trial < 300; ++trial) {
         const RandomEngine definition = random_engine(rng);
         INFO("trial " << trial << "\n" << definition.fast);
-        const fuzzy::Engine fast = fuzzy::load_engine_from_string(definition.fast);
-        const fuzzy::Engine plain = fuzzy::load_engine_from_string(definition.plain);
-        fuzzy::Workspace fast_workspace = fast.make_workspace();
-        fuzzy::Workspace plain_workspace = plain.make_workspace();
-        const std::size_t inputs = fast.inputs().size();
-        std::vector<double> fast_out(fast.outputs().size()), plain_out(plain.outputs().size());
-        for (int row = 0; row < 200; ++row) {
-            std::vector<double> x(inputs);
-            for (std::size_t i = 0; i < inputs; ++i) {
-                const std::vector<double>& vertices = definition.vertices[i];
-                switch (rng() % 10) {
-                    case 0: case 1: case 2:  // exact vertices, where pieces meet and sets jump
-                        x[i] = vertices.empty() ? 5.0 : vertices[rng() % vertices.size()];
-                        break;
-                    case 3: x[i] = std::uniform_real_distribution<double>(-5, 15)(rng); break;  // out of range
-                    case 4: x[i] = row % 7 == 0 ? kNaN : (rng() % 2 ? kInf : -kInf); break;
-                    default: x[i] = std::uniform_real_distribution<double>(0, 10)(rng); break;
-                }
-            }
-            fast.evaluate(x, fast_out, fast_workspace);
-            plain.evaluate(x, plain_out, plain_workspace);
-            for (std::size_t o = 0; o < fast_out.size(); ++o) {
-                INFO("row " << row << " output " << o << " fast " << fast_out[o] << " plain " << plain_out[o]);
-                // Mamdani outputs integrate the same set sampled at the same points.
-                REQUIRE(same(fast_out[o], plain_out[o], 1e-12));
-            }
+        check_against_plain(rng, definition, 200);
+    }
+}
+
+TEST_CASE("Fast paths equal the plain evaluation on grids of 1 to 6 inputs with single-term inputs",
+          "[engine][fast][grid]") {
+    // Up to 6 grid dimensions (the straight-line pair visit's limit), inputs of 1 to 3 terms:
+    // a one-term input has one nonzero slot or none, and the pair visit pads the second.
+    std::mt19937_64 rng(20261215);
+    for (int trial = 0; trial < 150; ++trial) {
+        const RandomEngine definition = random_engine(rng, EngineShape{6, 1, 3});
+        INFO("trial " << trial << "\n" << definition.fast);
+        check_against_plain(rng, definition, 100);
+    }
+}
+
+TEST_CASE("Crowded and evenly spread breakpoints: bucket lookup and binary search", "[engine][fast]") {
+    // Input a: 24 evenly spaced triangles (one breakpoint per bucket, the bucket scan).
+    // Input b: breakpoints 1e-9 apart next to one far away, so that more than
+    // kMaxBucketScan share a bucket (the binary search). Both against the plain engine.
+    std::string a_terms, b_terms;
+    std::vector<double> a_vertices, b_vertices;
+    for (int t = 0; t < 24; ++t) {
+        const double c = t * 0.5;
+        a_terms += std::string(t ? ", " : "") + R"({"name": "t)" + std::to_string(t) + R"(", "type": "Triangle", "parameters": [)" +
+                   number(c - 0.5) + ", " + number(c) + ", " + number(c + 0.5) + "]}";
+        a_vertices.insert(a_vertices.end(), {c - 0.5, c, c + 0.5});
+    }
+    for (int t = 0; t < 5; ++t) {
+        const double c = 1.0 + t * 1e-9;
+        b_terms += std::string(t ? ", " : "") + R"({"name": "t)" + std::to_string(t) + R"(", "type": "Triangle", "parameters": [)" +
+                   number(c - 1e-9) + ", " + number(c) + ", " + number(c + 1e-9) + "]}";
+        b_vertices.insert(b_vertices.end(), {c - 1e-9, c, c + 1e-9});
+    }
+    b_terms += R"(, {"name": "t5", "type": "Ramp", "parameters": [2, 9]})";
+    b_vertices.insert(b_vertices.end(), {2.0, 9.0});
+    std::string fast_rules, plain_rules;
+    for (int i = 0; i < 24; ++i) {
+        for (int j = 0; j < 6; ++j) {
+            const std::string antecedent = "a is t" + std::to_string(i) + " and b is t" + std::to_string(j);
+            const std::string consequent = " then y is c" + std::to_string((i + j) % 3);
+            const std::string sep = fast_rules.empty() ? "" : ", ";
+            fast_rules += sep + "\"if " + antecedent + consequent + "\"";
+            plain_rules += sep + "\"if (" + antecedent + ") or (" + antecedent + ")" + consequent + "\"";
         }
     }
+    const auto json = [&](const std::string& extra, const std::string& rules) {
+        return R"({"inputs": [{"name": "a", "range": [0, 12], "terms": [)" + a_terms + extra +
+               R"(]}, {"name": "b", "range": [0, 10], "lock_range": true, "terms": [)" + b_terms + extra +
+               R"(]}], "outputs": [{"name": "y", "range": [-10, 10], "defuzzifier": "WeightedAverage", "terms": [
+                 {"name": "c0", "type": "Constant", "parameters": [-3]}, {"name": "c1", "type": "Constant", "parameters": [2]},
+                 {"name": "c2", "type": "Constant", "parameters": [7]}]}],
+               "rule_blocks": [{"conjunction": "AlgebraicProduct", "rules": [)" + rules + "]}]}";
+    };
+    RandomEngine definition;
+    definition.fast = json("", fast_rules);
+    definition.plain = json(R"(, {"name": "unused", "type": "Gaussian", "parameters": [5, 1]})", plain_rules);
+    definition.vertices = {a_vertices, b_vertices};
+    std::mt19937_64 rng(11);
+    check_against_plain(rng, definition, 5000, true);
 }
 
 TEST_CASE("The compiled fuzzification reproduces every term's membership", "[engine][fast]") {
@@ -213,6 +296,30 @@ TEST_CASE("The compiled fuzzification reproduces every term's membership", "[eng
             INFO("x = " << x);
             if (expected == 0.0) {
                 CHECK(std::isnan(got));  // no rule fired: the default
+            } else {
+                CHECK(got == Approx(expected).margin(1e-15));
+            }
+        }
+        // The same term through the grid and the packed paired tables (two rules make a grid;
+        // "one" is 1 on the whole line, so the WeightedSum is degree(a) * 1 + 1 * 0).
+        const std::string grid_json =
+            std::string(R"({"inputs": [{"name": "x", "range": [0, 8], "terms": [{"name": "a", )") + (shape + 1) +
+            R"(, {"name": "one", "type": "Rectangle", "parameters": [-100, 100]}]}],
+            "outputs": [{"name": "y", "range": [0, 1], "defuzzifier": "WeightedSum", "terms": [
+              {"name": "one", "type": "Constant", "parameters": [1]}, {"name": "zero", "type": "Constant", "parameters": [0]}]}],
+            "rule_blocks": [{"rules": ["if x is a then y is one", "if x is one then y is zero"]}]})";
+        const fuzzy::Engine grid = fuzzy::load_engine_from_string(grid_json);
+        const std::vector<double> vertices = [&] {
+            std::vector<double> xs;
+            for (const fuzzy::Vertex& v : term.vertices()) xs.push_back(v.x);
+            return xs;
+        }();
+        for (double x = -1.0; x <= 9.0; x += 0.125) {
+            const double expected = term.membership(x);
+            const double got = grid.evaluate(std::vector<double>{x})[0];
+            INFO("grid, x = " << x);
+            if (std::find(vertices.begin(), vertices.end(), x) != vertices.end() || expected == 0.0 || expected == 1.0) {
+                CHECK(got == expected);  // vertices, zeros and plateaus exactly
             } else {
                 CHECK(got == Approx(expected).margin(1e-15));
             }

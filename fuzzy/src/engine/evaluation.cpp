@@ -9,12 +9,53 @@ namespace fuzzy {
 
 using Plan = Engine::Plan;
 
+bool Evaluation::fuzzify_paired(std::span<const double> inputs) const noexcept {
+    // fuzzify() and CompiledFuzzification::View::fuzzify() for paired, bucketed inputs, over
+    // the packed tables (same arithmetic, so the same degrees).
+    const CompiledFuzzification& compiled = plan.fuzzification;
+    const CompiledFuzzification::PairedInput* paired_inputs = compiled.paired_inputs.data();
+    const CompiledFuzzification::PairedPiece* pieces = compiled.paired_pieces.data();
+    const double* breakpoints = compiled.breakpoints.data();
+    const std::uint32_t* bucket_starts = compiled.bucket_starts.data();
+    const std::size_t input_count = compiled.paired_inputs.size();
+    const std::size_t width = plan.max_terms_per_input;
+    double* stored = workspace.inputs_.data();
+    std::uint32_t* terms = workspace.active_terms_.data();
+    double* degrees = workspace.active_degrees_.data();
+    std::size_t* active_counts = workspace.active_counts_.data();
+    for (std::size_t i = 0; i < input_count; ++i, terms += width, degrees += width) {
+        const CompiledFuzzification::PairedInput& input = paired_inputs[i];
+        double x = inputs[i];
+        if (!(std::abs(x) <= std::numeric_limits<double>::max())) [[unlikely]] {
+            if (std::isnan(x)) return false;
+            x = x > 0 ? input.range_max : input.range_min;
+        } else {
+            // The range with lock_range, else +-infinity: no branch on the flag.
+            x = std::min(std::max(x, input.clamp_min), input.clamp_max);
+        }
+        stored[i] = x;
+        const double* first = breakpoints + input.breakpoint_begin;
+        std::size_t below = bucket_starts[input.bucket_begin + CompiledFuzzification::bucket(input, x)];
+        while (first[below] < x) ++below;  // stops at the +infinity sentinel at the latest
+        const CompiledFuzzification::PairedPiece& piece =
+            pieces[input.piece_begin + 2 * below + (first[below] == x ? 1 : 0)];
+        const double to_right = piece.right - x;
+        const double from_left = x - piece.left;
+        terms[0] = piece.term[0];
+        terms[1] = piece.term[1];
+        degrees[0] = piece.c[0] + piece.a[0] * to_right + piece.b[0] * from_left;
+        degrees[1] = piece.c[1] + piece.a[1] * to_right + piece.b[1] * from_left;
+        active_counts[i] = piece.count;
+    }
+    return true;
+}
+
 bool Evaluation::fuzzify(std::span<const double> inputs, bool all_memberships) const noexcept {
     // Everything through local pointers: the stores below are to doubles and indices the
     // compiler cannot prove apart from the plan's own fields otherwise.
     const Plan::Input* plan_inputs = plan.inputs.data();
     const std::size_t input_count = plan.inputs.size();
-    const CompiledFuzzification& compiled = plan.fuzzification;
+    const CompiledFuzzification::View compiled = plan.fuzzification.view();
     const Term* const* terms = plan.input_terms.data();
     const std::size_t width = plan.max_terms_per_input;
     double* stored = workspace.inputs_.data();
@@ -25,19 +66,25 @@ bool Evaluation::fuzzify(std::span<const double> inputs, bool all_memberships) c
     for (std::size_t i = 0; i < input_count; ++i) {
         const Plan::Input& input = plan_inputs[i];
         double value = inputs[i];
-        if (std::isnan(value)) return false;
-        if (std::isinf(value)) {
+        if (!(std::abs(value) <= std::numeric_limits<double>::max())) [[unlikely]] {
+            if (std::isnan(value)) return false;
             value = value > 0 ? input.range.max : input.range.min;
-        } else if (input.lock_range) {
-            value = std::clamp(value, input.range.min, input.range.max);
+        } else {
+            // The range with lock_range, else +-infinity: no branch on the flag.
+            value = std::min(std::max(value, input.clamp_min), input.clamp_max);
         }
         stored[i] = value;
         std::uint32_t* nonzero_terms = active_terms + i * width;
         double* nonzero_degrees = active_degrees + i * width;
+        const CompiledFuzzification::Input& piecewise = compiled.inputs[i];
+        std::size_t count = 0;
+        if (piecewise.paired && !all_memberships) {  // the common case: two slots, no padding
+            active_counts[i] = compiled.fuzzify(i, value, nonzero_terms, nonzero_degrees);
+            continue;
+        }
         const std::size_t term_count = input.term_end - input.term_begin;
         double* own = memberships + input.term_begin;
-        std::size_t count = 0;
-        if (compiled.inputs[i].piecewise) {
+        if (piecewise.piecewise) {
             count = compiled.fuzzify(i, value, nonzero_terms, nonzero_degrees);
             if (all_memberships) {
                 for (std::size_t t = 0; t < term_count; ++t) own[t] = 0.0;
@@ -54,12 +101,31 @@ bool Evaluation::fuzzify(std::span<const double> inputs, bool all_memberships) c
                 }
             }
         }
+        // The pair visit of the grid reads two slots (a paired input has written both already).
+        if (count == 1) {
+            nonzero_terms[1] = nonzero_terms[0];
+            nonzero_degrees[1] = 0.0;
+        }
         active_counts[i] = count;
     }
     return true;
 }
 
 void Evaluation::reset() const noexcept {
+    if (plan.all_weighted) {
+        double* weighted_sums = workspace.weighted_sums_.data();
+        double* weight_sums = workspace.weight_sums_.data();
+        const std::size_t n = plan.outputs.size();
+        if (n == 1) {  // the common case as two stores, where the loop would be two memset calls
+            weighted_sums[0] = 0.0;
+            weight_sums[0] = 0.0;
+        } else {
+            std::fill(weighted_sums, weighted_sums + n, 0.0);
+            std::fill(weight_sums, weight_sums + n, 0.0);
+        }
+        if (plan.chained) std::fill(workspace.term_activation_.begin(), workspace.term_activation_.end(), 0.0);
+        return;
+    }
     // Per output rather than four std::fill calls: most engines have one or two outputs, and
     // a library memset call per buffer costs more than the stores.
     double* term_degrees = workspace.term_degrees_.data();
@@ -239,53 +305,78 @@ void odometer_visit(const Level* levels, std::size_t dimensions, Conjunction con
 }
 
 // The common case of a grid whose neighbouring terms overlap pairwise: at most 2 nonzero
-// terms per variable. A variable with one is given a second slot of degree 0 (pointing at the
-// same cell), so every visit is the full 2^dimensions cells as straight-line code without a
-// loop bound to test. A degree-0 cell adds exactly nothing: min(d, 0) = d * 0 = 0 (degrees
-// are finite and nonnegative), its activation is 0 and 0 * value = 0 for a finite value.
+// terms per variable. A variable with one has a second slot of degree 0 pointing at the same
+// cell (written by fuzzify()), so every visit is the full 2^dimensions cells as straight-line
+// code without a loop bound to test. A degree-0 cell adds exactly nothing: min(d, 0) = d * 0
+// = 0 (degrees are finite and nonnegative), its activation is 0 and 0 * value = 0 for a
+// finite value.
+constexpr std::size_t kMaxPairDepth = 6;
 struct PairLevel {
     std::array<std::size_t, 2> offset;
     std::array<double, 2> degree;
 };
 
+// Every combination of the terms of `Depth` pair levels as (cell offset, degree), in the
+// order nested loops would visit them.
+template <std::size_t Depth, class Conjunction>
+inline void expand_pairs(const PairLevel* levels, Conjunction conjunction, std::size_t* cells,
+                         double* degrees) noexcept {
+    cells[0] = levels[0].offset[0];
+    cells[1] = levels[0].offset[1];
+    degrees[0] = levels[0].degree[0];
+    degrees[1] = levels[0].degree[1];
+    std::size_t size = 2;
+    for (std::size_t k = 1; k < Depth; ++k) {
+        for (std::size_t p = size; p-- > 0;) {  // from the back: in place
+            const std::size_t cell = cells[p];
+            const double degree = degrees[p];
+            cells[2 * p] = cell + levels[k].offset[0];
+            cells[2 * p + 1] = cell + levels[k].offset[1];
+            degrees[2 * p] = conjunction(degree, levels[k].degree[0]);
+            degrees[2 * p + 1] = conjunction(degree, levels[k].degree[1]);
+        }
+        size *= 2;
+    }
+}
+
+// The cells of `Depth` pair levels: the first half and the second half of the levels are
+// expanded separately (2^(Depth/2) combinations each), then every cell is one addition of
+// offsets and one conjunction of the two halves' degrees. Both t-norms used here are
+// associative, so the degree is that of the rule's conjunction (bitwise for Minimum, to
+// rounding for the product).
 template <std::size_t Depth, class Conjunction, class Leaf>
-inline void pair_nest(const PairLevel* levels, std::size_t cell, double degree, Conjunction conjunction,
-                      Leaf& leaf) noexcept {
-    const PairLevel& level = *levels;
-    for (std::size_t j = 0; j < 2; ++j) {
-        const std::size_t next_cell = cell + level.offset[j];
-        const double next_degree = conjunction(degree, level.degree[j]);
-        if constexpr (Depth == 1) {
-            leaf(next_cell, next_degree);
-        } else {
-            pair_nest<Depth - 1>(levels + 1, next_cell, next_degree, conjunction, leaf);
+inline void pair_grid(const PairLevel* levels, Conjunction conjunction, Leaf& leaf) noexcept {
+    constexpr std::size_t kOuter = Depth / 2;
+    constexpr std::size_t kInner = Depth - kOuter;
+    std::array<std::size_t, std::size_t{1} << kInner> inner_cells;
+    std::array<double, std::size_t{1} << kInner> inner_degrees;
+    expand_pairs<kInner>(levels + kOuter, conjunction, inner_cells.data(), inner_degrees.data());
+    if constexpr (kOuter == 0) {
+        for (std::size_t j = 0; j < inner_cells.size(); ++j) leaf(inner_cells[j], inner_degrees[j]);
+    } else {
+        std::array<std::size_t, std::size_t{1} << kOuter> outer_cells;
+        std::array<double, std::size_t{1} << kOuter> outer_degrees;
+        expand_pairs<kOuter>(levels, conjunction, outer_cells.data(), outer_degrees.data());
+        for (std::size_t i = 0; i < outer_cells.size(); ++i) {
+            for (std::size_t j = 0; j < inner_cells.size(); ++j) {
+                leaf(outer_cells[i] + inner_cells[j], conjunction(outer_degrees[i], inner_degrees[j]));
+            }
         }
     }
 }
 
-// Visits the cells with pair_nest when every variable has at most 2 nonzero terms and the
-// grid has at most 6 variables; false otherwise.
+// Visits the cells of at most kMaxPairDepth pair levels with straight-line code.
 template <class Conjunction, class Leaf>
-bool pair_visit(const Level* levels, std::size_t dimensions, Conjunction conjunction, Leaf& leaf) noexcept {
-    constexpr std::size_t kMaxPairDepth = 6;
-    if (dimensions > kMaxPairDepth) return false;
-    std::array<PairLevel, kMaxPairDepth> pairs{};
-    for (std::size_t k = 0; k < dimensions; ++k) {
-        const Level& level = levels[k];
-        if (level.count > 2) return false;
-        const std::size_t first = level.terms[0] * level.stride;
-        pairs[k].offset = {first, level.count == 2 ? level.terms[1] * level.stride : first};
-        pairs[k].degree = {level.degrees[0], level.count == 2 ? level.degrees[1] : 0.0};
-    }
+void pair_visit(const PairLevel* pairs, std::size_t dimensions, Conjunction conjunction, Leaf& leaf) noexcept {
     switch (dimensions) {
-        case 1: pair_nest<1>(pairs.data(), 0, 1.0, conjunction, leaf); break;
-        case 2: pair_nest<2>(pairs.data(), 0, 1.0, conjunction, leaf); break;
-        case 3: pair_nest<3>(pairs.data(), 0, 1.0, conjunction, leaf); break;
-        case 4: pair_nest<4>(pairs.data(), 0, 1.0, conjunction, leaf); break;
-        case 5: pair_nest<5>(pairs.data(), 0, 1.0, conjunction, leaf); break;
-        default: pair_nest<6>(pairs.data(), 0, 1.0, conjunction, leaf); break;
+        case 1: pair_grid<1>(pairs, conjunction, leaf); break;
+        case 2: pair_grid<2>(pairs, conjunction, leaf); break;
+        case 3: pair_grid<3>(pairs, conjunction, leaf); break;
+        case 4: pair_grid<4>(pairs, conjunction, leaf); break;
+        case 5: pair_grid<5>(pairs, conjunction, leaf); break;
+        case 6: pair_grid<6>(pairs, conjunction, leaf); break;
+        default: break;  // not called with other depths
     }
-    return true;
 }
 
 template <class Conjunction>
@@ -294,14 +385,6 @@ template <>
 inline constexpr bool kZeroAnnihilates<MinimumOp> = true;
 template <>
 inline constexpr bool kZeroAnnihilates<ProductOp> = true;
-
-template <class Conjunction, class Leaf>
-void visit_cells(const Level* levels, std::size_t dimensions, Conjunction conjunction, Leaf& leaf) noexcept {
-    if constexpr (kZeroAnnihilates<Conjunction>) {
-        if (pair_visit(levels, dimensions, conjunction, leaf)) return;
-    }
-    if (!expand_visit(levels, dimensions, conjunction, leaf)) odometer_visit(levels, dimensions, conjunction, leaf);
-}
 
 }  // namespace
 
@@ -320,27 +403,56 @@ void Evaluation::run_grid(const Plan::Block& block, Conjunction conjunction) con
     const Plan::Grid& grid = *block.grid;
     const std::size_t dimensions = grid.variables.size();
     const std::size_t width = plan.max_terms_per_input;
+    const std::uint32_t* variables = grid.variables.data();
+    // A Sugeno grid's cells are two doubles each: its offsets count doubles of cell_sums.
+    const std::uint32_t* strides = grid.sugeno_output >= 0 ? grid.sum_strides.data() : grid.strides.data();
+    const std::size_t* counts = workspace.active_counts_.data();
+    const std::uint32_t* terms = workspace.active_terms_.data();
+    const double* degrees = workspace.active_degrees_.data();
     // The levels live on the stack (dimensions <= kMaxGridVariables), so that nothing the
-    // visit writes can alias what it reads.
-    std::array<Level, kMaxGridVariables> levels{};
-    for (std::size_t k = 0; k < dimensions; ++k) {
-        const std::size_t v = grid.variables[k];
-        const std::size_t count = workspace.active_counts_[v];
-        if (count == 0) return;  // some input has no nonzero term: no rule of the block fires
-        levels[k] = Level{workspace.active_terms_.data() + v * width, workspace.active_degrees_.data() + v * width,
-                          count, grid.strides[k]};
+    // visit writes can alias what it reads; only the first `dimensions` are set.
+    std::array<PairLevel, kMaxPairDepth> pairs;
+    bool paired = kZeroAnnihilates<Conjunction> && dimensions <= kMaxPairDepth;
+    if (paired) {
+        for (std::size_t k = 0; k < dimensions; ++k) {
+            const std::size_t v = variables[k];
+            const std::size_t count = counts[v];
+            if (count == 0) return;  // some input has no nonzero term: no rule of the block fires
+            paired = paired && count <= 2;
+            // Slot 1 is a degree-0 copy of slot 0 when count == 1 (fuzzify() writes it).
+            const std::uint32_t* t = terms + v * width;
+            const double* d = degrees + v * width;
+            pairs[k] = PairLevel{{t[0] * std::size_t{strides[k]}, t[1] * std::size_t{strides[k]}}, {d[0], d[1]}};
+        }
     }
+    std::array<Level, kMaxGridVariables> levels;
+    if (!paired) {
+        for (std::size_t k = 0; k < dimensions; ++k) {
+            const std::size_t v = variables[k];
+            const std::size_t count = counts[v];
+            if (count == 0) return;
+            levels[k] = Level{terms + v * width, degrees + v * width, count, strides[k]};
+        }
+    }
+    const auto visit = [&](auto& leaf) {
+        if (paired) {
+            pair_visit(pairs.data(), dimensions, conjunction, leaf);
+        } else if (!expand_visit(levels.data(), dimensions, conjunction, leaf)) {
+            odometer_visit(levels.data(), dimensions, conjunction, leaf);
+        }
+    };
     if (grid.sugeno_output >= 0) {
-        const double* cell_weights = grid.cell_weights.data();
-        const double* cell_values = grid.cell_values.data();
+        const double* cell_sums = grid.cell_sums.data();
         double weighted_sum = 0.0;
         double weight_sum = 0.0;
         auto leaf = [&](std::size_t cell, double degree) {
-            const double activation = cell_weights[cell] * degree;  // 0 for an empty cell
-            weighted_sum += activation * cell_values[cell];
-            weight_sum += activation;
+            // The activation is weight * degree; both are 0 for an empty cell. The pair of
+            // products is independent, so the compiler may do it as one vector operation.
+            const double* sums = cell_sums + cell;  // offsets count doubles here (sum_strides)
+            weighted_sum += degree * sums[0];
+            weight_sum += degree * sums[1];
         };
-        visit_cells(levels.data(), dimensions, conjunction, leaf);
+        visit(leaf);
         workspace.weighted_sums_[static_cast<std::size_t>(grid.sugeno_output)] += weighted_sum;
         workspace.weight_sums_[static_cast<std::size_t>(grid.sugeno_output)] += weight_sum;
         return;
@@ -352,7 +464,7 @@ void Evaluation::run_grid(const Plan::Block& block, Conjunction conjunction) con
             if (activation > 0.0) fire_fast(block, rule, activation);
         }
     };
-    visit_cells(levels.data(), dimensions, conjunction, leaf);
+    visit(leaf);
 }
 
 void Evaluation::run_block(const Plan::Block& block) const noexcept {
@@ -369,12 +481,10 @@ void Evaluation::run_block(const Plan::Block& block) const noexcept {
         return;
     }
     // The two common t-norms inline; any other goes through its function pointer.
-    if (block.conjunction == TNorm::minimum().function()) {
-        run_grid(block, MinimumOp{});
-    } else if (block.conjunction == TNorm::algebraic_product().function()) {
-        run_grid(block, ProductOp{});
-    } else {
-        run_grid(block, AnyTNorm{block.conjunction});
+    switch (block.grid->conjunction) {
+        case Plan::GridConjunction::minimum: run_grid(block, MinimumOp{}); break;
+        case Plan::GridConjunction::product: run_grid(block, ProductOp{}); break;
+        case Plan::GridConjunction::other: run_grid(block, AnyTNorm{block.conjunction}); break;
     }
 }
 
@@ -437,7 +547,14 @@ double Evaluation::defuzzify(std::size_t o) const noexcept {
     const Plan::Output& output = plan.outputs[o];
     double value = std::numeric_limits<double>::quiet_NaN();
     if (output.weighted != nullptr) {
-        value = output.weighted->combine(workspace.weighted_sums_[o], workspace.weight_sums_[o]);
+        const double weighted_sum = workspace.weighted_sums_[o];
+        const double weight_sum = workspace.weight_sums_[o];
+        // WeightedAverage / WeightedSum::combine() without the virtual call.
+        switch (output.combine) {
+            case Plan::WeightedCombine::average: value = weight_sum > 0.0 ? weighted_sum / weight_sum : value; break;
+            case Plan::WeightedCombine::sum: value = weight_sum > 0.0 ? weighted_sum : value; break;
+            case Plan::WeightedCombine::other: value = output.weighted->combine(weighted_sum, weight_sum); break;
+        }
     } else {
         const std::span<const ActivatedTerm> terms = activated(o);
         if (!terms.empty() && output.sample_count > 0) {
@@ -476,7 +593,21 @@ void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,
         return;
     }
     const Evaluation evaluation{plan, workspace};
-    if (!evaluation.fuzzify(inputs, plan.needs_all_memberships)) {
+    if (plan.sole_sugeno_grid) {
+        // The same steps as below for one output and one grid block, without the loops.
+        if (!evaluation.fuzzify_paired(inputs)) {
+            evaluation.write_defaults(outputs);
+            return;
+        }
+        workspace.weighted_sums_[0] = 0.0;
+        workspace.weight_sums_[0] = 0.0;
+        evaluation.run_block(plan.blocks[0]);
+        outputs[0] = evaluation.defuzzify(0);
+        return;
+    }
+    const bool fuzzified = plan.all_paired ? evaluation.fuzzify_paired(inputs)
+                                           : evaluation.fuzzify(inputs, plan.needs_all_memberships);
+    if (!fuzzified) {
         evaluation.write_defaults(outputs);
         return;
     }

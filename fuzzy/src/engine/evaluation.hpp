@@ -18,6 +18,9 @@ struct Evaluation {
     /// `all_memberships` (the flat rule loop reads them; the grid path needs only the former).
     /// Returns false if an input is NaN (every output then takes its default).
     bool fuzzify(std::span<const double> inputs, bool all_memberships = true) const noexcept;
+    /// fuzzify() without membership slots, for a plan whose inputs are all paired
+    /// (Plan::all_paired).
+    bool fuzzify_paired(std::span<const double> inputs) const noexcept;
     /// Clears the per-output accumulators.
     void reset() const noexcept;
     /// The antecedent degree of one rule (before its weight).

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "fuzzy/defuzzifier/centroid.hpp"
+#include "fuzzy/defuzzifier/weighted.hpp"
 #include "fuzzy/term/constant.hpp"
 
 namespace fuzzy {
@@ -112,12 +113,19 @@ std::optional<Plan::Grid> try_grid(const Plan& plan, const RuleBlock& block, std
     for (std::size_t c = 0; c < cells && sugeno; ++c) sugeno = grid.cell_begin[c + 1] - grid.cell_begin[c] <= 1;
     if (sugeno) {
         grid.sugeno_output = first.simple_output;
-        grid.cell_weights.assign(cells, 0.0);
-        grid.cell_values.assign(cells, 0.0);
+        grid.cell_sums.assign(2 * cells, 0.0);
+        for (const std::uint32_t stride : grid.strides) grid.sum_strides.push_back(2 * stride);
         for (std::size_t r = 0; r < tuples.size(); ++r) {
-            grid.cell_weights[cell_of[r]] = plan.rules[rule_begin + r].weight;
-            grid.cell_values[cell_of[r]] = plan.rules[rule_begin + r].simple_value;
+            const Plan::CompiledRule& rule = plan.rules[rule_begin + r];
+            grid.cell_sums[2 * cell_of[r]] = rule.weight * rule.simple_value;
+            grid.cell_sums[2 * cell_of[r] + 1] = rule.weight;
         }
+    }
+    const Norm::Function conjunction = block.conjunction.function();
+    if (conjunction == TNorm::minimum().function()) {
+        grid.conjunction = Plan::GridConjunction::minimum;
+    } else if (conjunction == TNorm::algebraic_product().function()) {
+        grid.conjunction = Plan::GridConjunction::product;
     }
     return grid;
 }
@@ -161,6 +169,10 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         Plan::Input input;
         input.range = variable.range;
         input.lock_range = variable.lock_range;
+        if (input.lock_range) {
+            input.clamp_min = input.range.min;
+            input.clamp_max = input.range.max;
+        }
         input.term_begin = plan.input_terms.size();
         for (const NamedTerm& term : variable.terms) plan.input_terms.push_back(term.shape.get());
         input.term_end = plan.input_terms.size();
@@ -186,6 +198,11 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         output.defuzzifier = variable.defuzzifier.get();
         output.weighted = dynamic_cast<const WeightedDefuzzifier*>(variable.defuzzifier.get());
         output.tsukamoto = output.weighted != nullptr && output.weighted->mode() == WeightedMode::tsukamoto;
+        if (dynamic_cast<const WeightedAverage*>(output.weighted) != nullptr) {
+            output.combine = Plan::WeightedCombine::average;
+        } else if (dynamic_cast<const WeightedSum*>(output.weighted) != nullptr) {
+            output.combine = Plan::WeightedCombine::sum;
+        }
         output.term_begin = plan.output_terms.size();
         for (const NamedTerm& term : variable.terms) plan.output_terms.push_back(term.shape.get());
         output.term_end = plan.output_terms.size();
@@ -255,6 +272,22 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
     }
     plan.needs_all_memberships = std::any_of(plan.blocks.begin(), plan.blocks.end(),
                                              [](const Plan::Block& block) { return !block.grid; });
+    plan.all_weighted = std::all_of(plan.outputs.begin(), plan.outputs.end(),
+                                    [](const Plan::Output& output) { return output.weighted != nullptr; });
+    plan.all_paired = !plan.needs_all_memberships &&
+                      std::all_of(plan.fuzzification.inputs.begin(), plan.fuzzification.inputs.end(),
+                                  [](const CompiledFuzzification::Input& input) {
+                                      return input.paired && input.bucketed;
+                                  });
+    plan.sole_sugeno_grid = plan.all_paired && plan.all_weighted && !plan.chained && plan.outputs.size() == 1 &&
+                            plan.blocks.size() == 1 && !plan.blocks[0].general && plan.blocks[0].grid &&
+                            plan.blocks[0].grid->sugeno_output == 0;
+    if (plan.all_paired) {
+        for (std::size_t i = 0; i < plan.inputs.size(); ++i) {
+            const Plan::Input& input = plan.inputs[i];
+            plan.fuzzification.add_paired(i, input.clamp_min, input.clamp_max, input.range.min, input.range.max);
+        }
+    }
     for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
         Plan::Output& output = plan.outputs[o];
         build_sample_table(plan, output);

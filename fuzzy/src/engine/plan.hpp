@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -16,8 +17,13 @@ struct Engine::Plan {
     struct Input {
         Range range;
         bool lock_range = false;
+        // Finite inputs are clamped to [clamp_min, clamp_max]: the range with lock_range,
+        // else +-infinity.
+        double clamp_min = -std::numeric_limits<double>::infinity();
+        double clamp_max = std::numeric_limits<double>::infinity();
         std::size_t term_begin = 0, term_end = 0;  // into input_terms / memberships
     };
+    enum class WeightedCombine : std::uint8_t { average, sum, other };
     struct Output {
         Range range;
         bool lock_range = false;
@@ -26,6 +32,7 @@ struct Engine::Plan {
         SNorm aggregation = SNorm::maximum();
         const Defuzzifier* defuzzifier = nullptr;
         const WeightedDefuzzifier* weighted = nullptr;  // non-null for Sugeno outputs
+        WeightedCombine combine = WeightedCombine::other;  // how `weighted` combines the sums
         bool tsukamoto = false;  // weighted, with z = term->tsukamoto(degree, range)
         std::size_t term_begin = 0, term_end = 0;       // into output_terms / term_degrees
         // Maximum aggregation with one implication operator: rules that imply the same term
@@ -68,6 +75,7 @@ struct Engine::Plan {
     /// tuple of their terms. Only rules whose every term has a nonzero degree can fire (a
     /// t-norm with a zero argument is zero), so evaluation visits the product of the nonzero
     /// terms instead of every rule: at most 2^4 = 16 of the 210 MVFF cells.
+    enum class GridConjunction : std::uint8_t { minimum, product, other };
     struct Grid {
         std::vector<std::uint32_t> variables;  // input indices, in tuple order
         std::vector<std::uint32_t> strides;    // cell = sum(term * stride)
@@ -75,10 +83,12 @@ struct Engine::Plan {
         std::vector<std::uint32_t> cell_rules; // rule indices
         // The common MVFF case: every rule a one-Constant Sugeno rule for the same output, at
         // most one rule per cell. Then a visit needs only the cell's weight (0 = no rule) and
-        // constant, and the sums stay in registers.
+        // weight * constant, and the sums stay in registers.
         std::int32_t sugeno_output = -1;
-        std::vector<double> cell_weights;
-        std::vector<double> cell_values;
+        std::vector<double> cell_sums;  // per cell: weight * constant, then weight
+        std::vector<std::uint32_t> sum_strides;  // 2 * strides: offsets into cell_sums
+        // The block's conjunction, resolved once (the grid visit inlines the first two).
+        GridConjunction conjunction = GridConjunction::other;
     };
     struct Block {
         Norm::Function conjunction = nullptr;
@@ -104,16 +114,23 @@ struct Engine::Plan {
     std::vector<double> sample_table;
     std::size_t max_stack = 1;
     std::size_t activated_capacity = 0;
-    std::size_t max_terms_per_input = 1;
+    std::size_t max_terms_per_input = 2;  // at least 2: the pair visit reads two slots
     std::size_t max_block_rules = 0;
     // Some antecedent tests an output: every fired consequent records its term's degree.
     bool chained = false;
     bool lock_previous = false;  // some output keeps its previous value
+    bool all_weighted = false;   // every output is weighted: reset() clears only the sums
     /// Piecewise-linear inputs fuzzified from precomputed breakpoints (engine/fuzzification.hpp).
     CompiledFuzzification fuzzification;
     /// Some block runs the flat rule loop, which reads every membership slot; when all blocks
     /// are grids, evaluation fills only the nonzero-term lists.
     bool needs_all_memberships = true;
+    /// No block needs the membership slots and every input is piecewise with at most two
+    /// nonzero terms per piece: evaluate() runs Evaluation::fuzzify_paired().
+    bool all_paired = false;
+    /// all_paired, one weighted output, one block and that a Sugeno grid (the MVFF bases):
+    /// evaluate() skips the loops over blocks and outputs.
+    bool sole_sugeno_grid = false;
 };
 
 /// Grids have at most this many variables (their odometer state lives on the stack); blocks
