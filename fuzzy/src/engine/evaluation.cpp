@@ -601,8 +601,22 @@ void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,
         }
         workspace.weighted_sums_[0] = 0.0;
         workspace.weight_sums_[0] = 0.0;
-        evaluation.run_block(plan.blocks[0]);
-        outputs[0] = evaluation.defuzzify(0);
+        const Plan::Block& block = plan.blocks[0];
+        switch (block.grid->conjunction) {
+            case Plan::GridConjunction::minimum: evaluation.run_grid(block, MinimumOp{}); break;
+            case Plan::GridConjunction::product: evaluation.run_grid(block, ProductOp{}); break;
+            case Plan::GridConjunction::other: evaluation.run_grid(block, AnyTNorm{block.conjunction}); break;
+        }
+        const Plan::Output& output = plan.outputs[0];
+        if (output.combine == Plan::WeightedCombine::average && !output.lock_range && !output.lock_previous) {
+            // defuzzify(0) for the plain WeightedAverage output.
+            const double weight_sum = workspace.weight_sums_[0];
+            const double value = weight_sum > 0.0 ? workspace.weighted_sums_[0] / weight_sum
+                                                  : std::numeric_limits<double>::quiet_NaN();
+            outputs[0] = std::isnan(value) ? output.default_value : value;
+        } else {
+            outputs[0] = evaluation.defuzzify(0);
+        }
         return;
     }
     const bool fuzzified = plan.all_paired ? evaluation.fuzzify_paired(inputs)
