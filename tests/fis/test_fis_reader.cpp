@@ -17,6 +17,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/io/fis_reader.hpp"
 #include "fuzzy/io/fis_writer.hpp"
+#include "fuzzy/io/fll_writer.hpp"
 #include "fuzzy/io/json_loader.hpp"
 
 #include "../support/fld_replay.hpp"
@@ -120,6 +121,63 @@ TEST_CASE("fis: Octave's examples match evalfis on a 21^n grid", "[fis][octave]"
             CHECK(own > example.tolerance);
         }
     }
+}
+
+TEST_CASE("fis: with octave_sugeno_aggregation the toolkit's own Sugeno tables match", "[fis][octave]") {
+    fuzzy::FisOptions octave;
+    octave.octave_sugeno_aggregation = true;
+    for (const char* name : {"heart_disease_risk", "linear_tip_calculator", "cubic_approximator"}) {
+        INFO(name);
+        const fuzzy::Engine engine = fuzzy::load_fis(kDir / "octave" / (std::string(name) + ".fis"), octave);
+        // The toolkit's AggMethod='max' tables, which plain (MATLAB) evaluation misses by 0.4.
+        const double own = max_difference(engine, read_table(kDir / "reference" / (std::string(name) + ".tsv")));
+        std::cout << "fis octave " << name << " (octave_sugeno_aggregation): max difference " << own << "\n";
+        CHECK(own <= 1e-12);
+        // Round trips keep the merging: JSON names it, FIS writes it as AggMethod.
+        const fuzzy::Engine from_json = fuzzy::load_engine_from_string(fuzzy::to_json(engine), "merged.json");
+        CHECK(max_difference(from_json, read_table(kDir / "reference" / (std::string(name) + ".tsv"))) <= 1e-12);
+        const fuzzy::Engine from_fis = fuzzy::load_fis_from_string(fuzzy::to_fis(engine), "merged.fis", octave);
+        CHECK(max_difference(from_fis, read_table(kDir / "reference" / (std::string(name) + ".tsv"))) <= 1e-12);
+        CHECK_THROWS_WITH(fuzzy::to_fll(engine), Catch::Matchers::Contains("(Octave's Sugeno aggregation) as FLL"));
+    }
+}
+
+TEST_CASE("merging equal Sugeno values, by hand", "[fis][octave][defuzzifier]") {
+    // Rules 1 and 2 both give z = 10 with weights 0.5 and 0.3, rule 3 gives z = 20 with 0.2
+    // (x = 0.5 on overlapping triangles). Plain: (0.5*10 + 0.3*10 + 0.2*20) / 1.0 = 12.
+    // Merged by max: (0.5*10 + 0.2*20) / 0.7 = 12.857142857...; by AlgebraicSum:
+    // w = 0.5 + 0.3 - 0.15 = 0.65, (6.5 + 4) / 0.85 = 12.352941176...
+    const std::string base = R"({"name": "m", "inputs": [{"name": "x", "range": [0, 1], "terms": [
+        {"name": "a", "type": "Triangle", "parameters": [-0.5, 0.0, 1.0]},
+        {"name": "b", "type": "Triangle", "parameters": [0.0, 1.0, 1.0]},
+        {"name": "c", "type": "Triangle", "parameters": [0.0, 1.25, 2.5]}]}],
+      "outputs": [{"name": "y", "range": [0, 30], "defuzzifier": DEFUZZIFIER, "terms": [
+        {"name": "ten", "type": "Constant", "parameters": [10]},
+        {"name": "twenty", "type": "Constant", "parameters": [20]}]}],
+      "rule_blocks": [{"rules": ["if x is a then y is ten", "if x is b then y is ten with 0.6",
+                                 "if x is c then y is twenty with 0.5"]}]})";
+    const auto engine_with = [&](const std::string& defuzzifier) {
+        std::string text = base;
+        text.replace(text.find("DEFUZZIFIER"), 11, defuzzifier);
+        return fuzzy::load_engine_from_string(text);
+    };
+    const std::vector<double> x{0.5};  // a: 0.5, b: 0.5 (x 0.6 = 0.3), c: 0.4 (x 0.5 = 0.2)
+    const double a = 0.5, b = 0.3, c = 0.2;
+    CHECK(engine_with(R"("WeightedAverage")").evaluate(x)[0] == Approx((a * 10 + b * 10 + c * 20) / (a + b + c)).epsilon(1e-14));
+    CHECK(engine_with(R"({"type": "WeightedAverage", "merge": "Maximum"})").evaluate(x)[0] ==
+          Approx((a * 10 + c * 20) / (a + c)).epsilon(1e-14));
+    const double probor = a + b - a * b;
+    CHECK(engine_with(R"({"type": "WeightedAverage", "merge": "AlgebraicSum"})").evaluate(x)[0] ==
+          Approx((probor * 10 + c * 20) / (probor + c)).epsilon(1e-14));
+    CHECK(engine_with(R"({"type": "WeightedSum", "merge": "Maximum"})").evaluate(x)[0] ==
+          Approx(a * 10 + c * 20).epsilon(1e-14));
+    // The JSON writer keeps the key, and a wrong one is an error at its pointer.
+    CHECK(fuzzy::to_json(engine_with(R"({"type": "WeightedAverage", "merge": "Maximum"})")).find(R"("merge": "Maximum")") !=
+          std::string::npos);
+    CHECK_THROWS_WITH(engine_with(R"({"type": "WeightedAverage", "merge": "Maximal"})"),
+                      Catch::Matchers::Contains("/outputs/0/defuzzifier/merge"));
+    CHECK_THROWS_WITH(engine_with(R"({"type": "Centroid", "merge": "Maximum"})"),
+                      Catch::Matchers::Contains("\"merge\" applies to WeightedAverage and WeightedSum only"));
 }
 
 TEST_CASE("fis: round trips FIS -> engine -> FIS and FIS -> JSON -> FIS keep the outputs", "[fis][roundtrip]") {

@@ -1,11 +1,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
 
 #include "fuzzy/fuzzy_output.hpp"
+#include "fuzzy/norm.hpp"
 
 namespace fuzzy {
 
@@ -53,9 +55,17 @@ enum class WeightedMode {
 /// A weighted defuzzifier combines (weight, value) pairs of fired Sugeno or Tsukamoto rules.
 class WeightedDefuzzifier : public Defuzzifier {
 public:
-    explicit WeightedDefuzzifier(WeightedMode mode = WeightedMode::takagi_sugeno) noexcept : mode_(mode) {}
+    /// `merge`: see `merge()`.
+    explicit WeightedDefuzzifier(WeightedMode mode = WeightedMode::takagi_sugeno,
+                                 std::optional<SNorm> merge = std::nullopt) noexcept
+        : mode_(mode), merge_(merge) {}
     /// Whether consequent values are Sugeno values or Tsukamoto inverses.
     [[nodiscard]] WeightedMode mode() const noexcept { return mode_; }
+    /// When set, fired consequents with equal values z are merged before combining: their
+    /// weights are combined with this s-norm into one (z, w) pair. This is how Octave's
+    /// fuzzy-logic-toolkit applies a Sugeno FIS's AggMethod ('max' keeps the strongest of the
+    /// rules that agree); MATLAB and fuzzylite do not merge (unset, the default).
+    [[nodiscard]] const std::optional<SNorm>& merge() const noexcept { return merge_; }
     [[nodiscard]] bool is_weighted() const noexcept final { return true; }
     /// Combines sum(w * z) and sum(w) into the crisp value; NaN when nothing fired.
     [[nodiscard]] virtual double combine(double weighted_sum, double weight_sum) const noexcept = 0;
@@ -66,6 +76,7 @@ public:
 
 private:
     WeightedMode mode_;
+    std::optional<SNorm> merge_;
 };
 
 /// Builds a defuzzifier from its rule-file name. `resolution` is used by the integrating

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "fuzzy/fuzzy_output.hpp"
@@ -48,6 +49,8 @@ private:
     // State, not scratch: the last finite value of each output (lock-previous), NaN before.
     std::vector<double> previous_;
     std::vector<std::size_t> active_counts_;
+    // Outputs that merge equal consequent values (WeightedDefuzzifier::merge): (z, w) pairs.
+    std::vector<std::pair<double, double>> merge_pairs_;
 };
 
 }  // namespace fuzzy

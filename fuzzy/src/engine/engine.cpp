@@ -374,6 +374,7 @@ Workspace Engine::make_workspace() const {
     if (plan.chained) workspace.term_activation_.assign(plan.output_terms.size(), 0.0);
     workspace.previous_.assign(plan.outputs.size(), std::numeric_limits<double>::quiet_NaN());
     workspace.active_counts_.assign(plan.inputs.size(), 0);
+    if (plan.merges) workspace.merge_pairs_.assign(plan.activated_capacity, {0.0, 0.0});
     return workspace;
 }
 

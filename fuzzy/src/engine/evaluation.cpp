@@ -569,12 +569,55 @@ double Evaluation::deferred_weighted_sum(std::size_t o) const noexcept {
     return sum;
 }
 
+void Evaluation::merged_sums(std::size_t o, double& weighted_sum, double& weight_sum) const noexcept {
+    const Plan::Output& output = plan.outputs[o];
+    const ActivatedTerm* segment = workspace.activated_.data() + output.activated_begin;
+    const std::size_t count = workspace.activated_counts_[o];
+    std::pair<double, double>* pairs = workspace.merge_pairs_.data() + output.activated_begin;
+    for (std::size_t k = 0; k < count; ++k) {
+        const double degree = segment[k].degree;
+        const double z = output.tsukamoto ? segment[k].term->tsukamoto(degree, output.range.min, output.range.max)
+                                          : segment[k].term->value(workspace.variables_);
+        if (std::isnan(z)) {  // no order to sort by, and the result is NaN anyway
+            weighted_sum = z;
+            return;
+        }
+        pairs[k] = {z, degree};
+    }
+    // As the toolkit's aggregate_output_sugeno: sorted by z (stable for equal z), runs of
+    // equal z folded from the right with the s-norm, then summed in ascending z.
+    std::stable_sort(pairs, pairs + count,
+                     [](const std::pair<double, double>& a, const std::pair<double, double>& b) { return a.first < b.first; });
+    weighted_sum = 0.0;
+    weight_sum = 0.0;
+    // The merged pairs are written from the back; `write` never falls below the run being
+    // read, so nothing unread is overwritten.
+    std::size_t end = count;
+    std::size_t write = count;
+    while (end > 0) {
+        std::size_t begin = end - 1;
+        double weight = pairs[begin].second;
+        while (begin > 0 && pairs[begin - 1].first == pairs[end - 1].first) {
+            --begin;
+            weight = output.merge(pairs[begin].second, weight);
+        }
+        pairs[--write] = {pairs[end - 1].first, weight};
+        end = begin;
+    }
+    for (std::size_t k = write; k < count; ++k) {
+        weighted_sum += pairs[k].first * pairs[k].second;
+        weight_sum += pairs[k].second;
+    }
+}
+
 double Evaluation::defuzzify(std::size_t o) const noexcept {
     const Plan::Output& output = plan.outputs[o];
     double value = std::numeric_limits<double>::quiet_NaN();
     if (output.weighted != nullptr) {
-        const double weighted_sum = output.deferred ? deferred_weighted_sum(o) : workspace.weighted_sums_[o];
-        const double weight_sum = workspace.weight_sums_[o];
+        double weighted_sum = output.deferred && output.merge == nullptr ? deferred_weighted_sum(o)
+                                                                         : workspace.weighted_sums_[o];
+        double weight_sum = workspace.weight_sums_[o];
+        if (output.merge != nullptr) merged_sums(o, weighted_sum, weight_sum);
         // WeightedAverage / WeightedSum::combine() without the virtual call.
         switch (output.combine) {
             case Plan::WeightedCombine::average: value = weight_sum > 0.0 ? weighted_sum / weight_sum : value; break;

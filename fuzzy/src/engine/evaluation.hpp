@@ -60,6 +60,8 @@ struct Evaluation {
     double settle(const Engine::Plan::Output& output, std::size_t o, double value) const noexcept;
     /// A deferred output's sum of degree x z over its fired consequents, z computed now.
     [[nodiscard]] double deferred_weighted_sum(std::size_t o) const noexcept;
+    /// The sums of an output with `merge`: equal consequent values merged first.
+    void merged_sums(std::size_t o, double& weighted_sum, double& weight_sum) const noexcept;
     /// The crisp value of output `o` after all blocks ran; outputs are defuzzified in order,
     /// each after the ones before it (a deferred output reads their values).
     [[nodiscard]] double defuzzify(std::size_t o) const noexcept;

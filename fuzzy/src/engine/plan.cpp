@@ -215,6 +215,11 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
             // outputs_read() is ascending: its last is the latest output read.
             plan.stateful = plan.stateful || function->outputs_read().back() >= plan.outputs.size();
         }
+        if (output.weighted != nullptr && output.weighted->merge().has_value()) {
+            output.merge = output.weighted->merge()->function();
+            output.deferred = true;
+            plan.merges = true;
+        }
         // A deferred output keeps every fired consequent (its segment holds one per consequent).
         output.merge_by_max = output.aggregation == SNorm::maximum() && !output.deferred;
         plan.outputs.push_back(output);

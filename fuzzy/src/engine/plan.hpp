@@ -38,6 +38,9 @@ struct Engine::Plan {
         // computed when this output is defuzzified, after the outputs declared before it. Its
         // fired (term, degree) pairs go to its activated segment, and no fast path serves it.
         bool deferred = false;
+        // Weighted with WeightedDefuzzifier::merge() (Octave's Sugeno aggregation): deferred
+        // too, and at defuzzification equal z are merged with this s-norm.
+        Norm::Function merge = nullptr;
         std::size_t term_begin = 0, term_end = 0;       // into output_terms / term_degrees
         // Maximum aggregation with one implication operator: rules that imply the same term
         // can be merged by their highest degree, since every t-norm is monotone.
@@ -129,6 +132,7 @@ struct Engine::Plan {
     // Some Function term reads outputs: each output's value is stored in the workspace as it
     // is defuzzified (Workspace::variables_).
     bool reads_outputs = false;
+    bool merges = false;  // some output has `merge`: workspaces get a (z, w) buffer
     bool all_weighted = false;   // every output is weighted and not deferred: reset() clears only the sums
     /// Piecewise-linear inputs fuzzified from precomputed breakpoints (engine/fuzzification.hpp).
     CompiledFuzzification fuzzification;

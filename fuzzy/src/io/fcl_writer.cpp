@@ -182,6 +182,13 @@ std::string to_fcl(const Engine& engine) {
         line(out, "RANGE := (" + format_number(output.range.min) + " .. " + format_number(output.range.max) + ");");
         write_terms(out, output.terms, source, input_names, output_names);
         if (!output.defuzzifier) throw Error(source, "", "cannot write output '" + output.name + "' as FCL: no defuzzifier");
+        if (const auto* weighted = dynamic_cast<const WeightedDefuzzifier*>(output.defuzzifier.get());
+            weighted != nullptr && weighted->merge()) {
+            throw Error(source, "",
+                        "cannot write output '" + output.name + "' as FCL: its " + std::string(weighted->type_name()) +
+                            " merges equal values by " + std::string(weighted->merge()->name()) +
+                            " (Octave's Sugeno aggregation), which FCL readers do not");
+        }
         line(out, "METHOD : " + method(*output.defuzzifier, output.name, source) + ";");
         // Sugeno outputs have no fuzzy set to aggregate; fuzzylite writes no ACCU for them.
         if (!output.defuzzifier->is_weighted()) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -18,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "fuzzy/defuzzifier/weighted.hpp"
 #include "fuzzy/error.hpp"
 #include "fuzzy/norm.hpp"
 #include "fuzzy/term.hpp"
@@ -468,7 +470,14 @@ private:
         block.disjunction = snorm("OrMethod", "max");
         block.implication = tnorm("ImpMethod", "min");
         const SNorm aggregation = snorm("AggMethod", "max");
-        const std::shared_ptr<const Defuzzifier> defuzzifier = make_defuzzifier_for(sugeno);
+        std::shared_ptr<const Defuzzifier> defuzzifier = make_defuzzifier_for(sugeno);
+        if (sugeno && options_.octave_sugeno_aggregation) {
+            if (defuzzifier->type_name() == "WeightedSum") {
+                defuzzifier = std::make_shared<WeightedSum>(WeightedMode::takagi_sugeno, aggregation);
+            } else {
+                defuzzifier = std::make_shared<WeightedAverage>(WeightedMode::takagi_sugeno, aggregation);
+            }
+        }
 
         std::set<std::string> taken;
         for (const RawVariable& raw : inputs_) {

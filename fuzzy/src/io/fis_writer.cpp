@@ -114,7 +114,10 @@ public:
         out += "AndMethod='" + spelling(detail::kFisTNorms, block.conjunction.name(), "conjunction") + "'\n";
         out += "OrMethod='" + spelling(detail::kFisSNorms, block.disjunction.name(), "disjunction") + "'\n";
         out += "ImpMethod='" + spelling(detail::kFisTNorms, block.implication.name(), "implication") + "'\n";
-        out += "AggMethod='" + spelling(detail::kFisSNorms, first.aggregation.name(), "aggregation") + "'\n";
+        // A Sugeno output that merges equal values (Octave's reading of AggMethod) says so there.
+        const auto* merging = dynamic_cast<const WeightedDefuzzifier*>(first.defuzzifier.get());
+        const SNorm aggregation = merging != nullptr && merging->merge() ? *merging->merge() : first.aggregation;
+        out += "AggMethod='" + spelling(detail::kFisSNorms, aggregation.name(), "aggregation") + "'\n";
         out += "DefuzzMethod='" + spelling(detail::kFisDefuzzifiers, first.defuzzifier->type_name(), "defuzzifier") + "'\n";
         std::size_t index = 0;
         for (const InputVariable& input : engine_.inputs()) {

@@ -174,6 +174,12 @@ std::string defuzzifier_line(const Defuzzifier& defuzzifier, const std::string& 
         // written Automatic, which fuzzylite evaluates the same way and whose engine type it
         // then infers as we do (InverseTsukamoto when mixed with Takagi-Sugeno outputs).
         text += weighted->mode() == WeightedMode::tsukamoto ? " Automatic" : " TakagiSugeno";
+        if (weighted->merge()) {
+            throw Error(source, "",
+                        "cannot write " + std::string(defuzzifier.type_name()) + " merging equal values by " +
+                            std::string(weighted->merge()->name()) +
+                            " (Octave's Sugeno aggregation) as FLL: fuzzylite adds every fired rule");
+        }
     } else {
         if (defuzzifier.sampling() == Sampling::endpoints) {
             throw Error(source, "",

@@ -98,7 +98,7 @@ std::shared_ptr<const Defuzzifier> read_defuzzifier(const JsonNode& node) {
     if (node.value().is_string()) {
         return at_node(node, [&] { return make_defuzzifier(node.as_string(), 0); });
     }
-    node.expect_object({"type", "resolution", "sampling", "mode"});
+    node.expect_object({"type", "resolution", "sampling", "mode", "merge"});
     const int resolution = node.has("resolution") ? node.at("resolution").as_int(1, 10'000'000) : 0;
     Sampling sampling = Sampling::midpoints;
     if (node.has("sampling")) {
@@ -115,6 +115,7 @@ std::shared_ptr<const Defuzzifier> read_defuzzifier(const JsonNode& node) {
     }
     const JsonNode type = node.at("type");
     auto defuzzifier = at_node(type, [&] { return make_defuzzifier(type.as_string(), resolution, sampling); });
+    WeightedMode weighted_mode = WeightedMode::takagi_sugeno;
     if (node.has("mode")) {
         const JsonNode mode = node.at("mode");
         const std::string name = mode.as_string();
@@ -122,10 +123,22 @@ std::shared_ptr<const Defuzzifier> read_defuzzifier(const JsonNode& node) {
             mode.fail("\"mode\" applies to WeightedAverage and WeightedSum only, not " + type.as_string());
         }
         if (name == "Tsukamoto") {
-            if (defuzzifier->type_name() == "WeightedSum") return std::make_shared<WeightedSum>(WeightedMode::tsukamoto);
-            return std::make_shared<WeightedAverage>(WeightedMode::tsukamoto);
+            weighted_mode = WeightedMode::tsukamoto;
+        } else if (name != "TakagiSugeno") {
+            mode.fail("expected \"TakagiSugeno\" or \"Tsukamoto\", got \"" + name + "\"");
         }
-        if (name != "TakagiSugeno") mode.fail("expected \"TakagiSugeno\" or \"Tsukamoto\", got \"" + name + "\"");
+    }
+    std::optional<SNorm> merge;
+    if (node.has("merge")) {
+        const JsonNode norm = node.at("merge");
+        if (!defuzzifier->is_weighted()) {
+            norm.fail("\"merge\" applies to WeightedAverage and WeightedSum only, not " + type.as_string());
+        }
+        merge = at_node(norm, [&] { return find_snorm(norm.as_string()); });
+    }
+    if (weighted_mode != WeightedMode::takagi_sugeno || merge.has_value()) {
+        if (defuzzifier->type_name() == "WeightedSum") return std::make_shared<WeightedSum>(weighted_mode, merge);
+        return std::make_shared<WeightedAverage>(weighted_mode, merge);
     }
     return defuzzifier;
 }

@@ -93,8 +93,9 @@ std::string to_json(const Engine& engine) {
         if (output.defuzzifier->resolution() > 0) defuzzifier["resolution"] = output.defuzzifier->resolution();
         if (output.defuzzifier->sampling() == Sampling::endpoints) defuzzifier["sampling"] = "endpoints";
         if (const auto* weighted = dynamic_cast<const WeightedDefuzzifier*>(output.defuzzifier.get());
-            weighted != nullptr && weighted->mode() == WeightedMode::tsukamoto) {
-            defuzzifier["mode"] = "Tsukamoto";
+            weighted != nullptr) {
+            if (weighted->mode() == WeightedMode::tsukamoto) defuzzifier["mode"] = "Tsukamoto";
+            if (weighted->merge()) defuzzifier["merge"] = std::string(weighted->merge()->name());
         }
         object["defuzzifier"] = std::move(defuzzifier);
         object["terms"] = terms_json(output.terms);

@@ -19,6 +19,11 @@ inline constexpr int kMatlabDefaultResolution = 101;
 struct FisOptions {
     int resolution = kMatlabDefaultResolution;
     Sampling sampling = Sampling::endpoints;
+    /// Sugeno: how AggMethod acts. false (MATLAB, and fuzzylite's importer): not at all, every
+    /// fired rule adds its own w z. true (Octave's fuzzy-logic-toolkit): rules whose outputs
+    /// are equal are merged first, their weights combined by AggMethod
+    /// (`WeightedDefuzzifier::merge`), which changes the result for 'max' and 'probor'.
+    bool octave_sugeno_aggregation = false;
 };
 
 /// Reads an engine in MATLAB's (and Octave fuzzy-logic-toolkit's) FIS format: the [System],
