@@ -8,7 +8,7 @@ namespace fuzzy {
 
 double Bisector::defuzzify(const FuzzyOutput& output, double minimum, double maximum) const noexcept {
     double x = 0.0;
-    if (exact() && detail::exact_bisector(output, minimum, maximum, x)) return x;
+    if (exact() && detail::exact_defuzzify(detail::ExactKind::bisector, output, minimum, maximum, x)) return x;
     const int n = samples();
     const bool endpoints = sampling() == Sampling::endpoints;
     const double dx = endpoints ? (maximum - minimum) / (n - 1) : (maximum - minimum) / n;

@@ -7,14 +7,10 @@
 namespace fuzzy {
 
 double Centroid::defuzzify(const FuzzyOutput& output, double minimum, double maximum) const noexcept {
+    double x = 0.0;
+    if (exact() && detail::exact_defuzzify(detail::ExactKind::centroid, output, minimum, maximum, x)) return x;
     double area = 0.0;
     double moment = 0.0;
-    if (exact() && detail::exact_moments(output, minimum, maximum, area, moment)) {
-        if (!(area > 0.0)) return std::numeric_limits<double>::quiet_NaN();
-        return moment / area;
-    }
-    area = 0.0;
-    moment = 0.0;
     const int n = samples();
     // The sample spacing cancels in moment / area, so sums of weighted samples suffice.
     for (int i = 0; i < n; ++i) {

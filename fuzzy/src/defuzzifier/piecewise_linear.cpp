@@ -3,161 +3,344 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace fuzzy::detail {
 namespace {
 
-// Scratch bounds: plenty for rule bases people write (a breakpoint per vertex and per level
-// crossing of each implied term); beyond them the defuzzifiers fall back to sampling.
-constexpr std::size_t kMaxBreakpoints = 512;
-constexpr std::size_t kMaxTerms = 64;
+// The aggregated set of piecewise-linear terms under Minimum or AlgebraicProduct implication
+// and Maximum aggregation is itself piecewise linear. It is built as a polyline: each term's
+// shape over the output range (computed once by an engine), implied at its degree (clipping
+// adds a corner where a piece crosses the degree), then max(envelope, term) one term at a time
+// in a single pass over the union of both corner lists, adding a corner where the two cross.
+// The centroid and the bisector then follow in closed form from the trapezoids between
+// consecutive corners. No membership function is called, nothing is sorted or allocated.
+// Corner x is measured from the range's minimum: the moments are better conditioned so.
 
-struct LinearPiece {
-    double x0, y0, x1, y1;
+// A piecewise-linear function on [corners[0].x, corners[size - 1].x]: linear from each
+// corner's right value to the next corner's left value. x is nondecreasing; a repeated x
+// (a crossing that rounding put on a corner) is a zero-width piece and harmless.
+struct Polyline {
+    // corners[size] is a sentinel at +infinity (kSentinel) once the polyline is complete.
+    std::array<Corner, kMaxCorners + 1> corners;  // uninitialised beyond that
+    std::size_t size = 0;
 };
 
-struct Line {
-    double y0;     // value at the left end of the interval
-    double slope;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr Corner kSentinel{kInfinity, 0.0, 0.0};
+
+// The line through (ax, ay) and (bx, by), ax < bx, at x.
+double interpolate(double ax, double ay, double bx, double by, double x) noexcept {
+    return ay + (by - ay) * ((x - ax) / (bx - ax));
+}
+
+// The shape implied at `degree` into out: clipped (with a corner where a piece crosses the
+// degree) or scaled. False when it does not fit.
+bool imply(std::span<const Corner> shape, double degree, bool clip, Polyline& out) noexcept {
+    const std::size_t n = shape.size();
+    if (!clip) {
+        if (n > kMaxCorners) return false;
+        for (std::size_t i = 0; i < n; ++i) {
+            out.corners[i] = Corner{shape[i].x, degree * shape[i].left, degree * shape[i].right};
+        }
+        out.corners[n] = kSentinel;
+        out.size = n;
+        return true;
+    }
+    if (2 * n > kMaxCorners + 1) return false;
+    Corner* o = out.corners.data();
+    *o++ = Corner{shape[0].x, std::min(shape[0].left, degree), std::min(shape[0].right, degree)};
+    for (std::size_t i = 1; i < n; ++i) {
+        const Corner& a = shape[i - 1];
+        const Corner& b = shape[i];
+        // A corner where the piece crosses the degree strictly, between a.x and b.x by
+        // construction (the ratio lies in (0, 1)). Stored either way and kept only on a
+        // crossing: which pieces cross changes with the degree, a branch would mispredict.
+        const bool crosses = (a.right - degree) * (b.left - degree) < 0.0;
+        const double x = a.x + (degree - a.right) * ((b.x - a.x) / (b.left - a.right));
+        *o = Corner{std::clamp(x, a.x, b.x), degree, degree};
+        o += crosses ? 1 : 0;
+        *o++ = Corner{b.x, std::min(b.left, degree), std::min(b.right, degree)};
+    }
+    *o = kSentinel;
+    out.size = static_cast<std::size_t>(o - out.corners.data());
+    return true;
+}
+
+// Where merge_max writes the merged corners: a polyline, or (for the last merge of a
+// centroid) the moment sums directly, which saves storing the set only to read it again.
+class PolylineSink {
+public:
+    explicit PolylineSink(Polyline& out) noexcept : out_(&out), next_(out.corners.data()) {}
+    [[nodiscard]] bool room_for_two() const noexcept { return out_->corners.data() + kMaxCorners - next_ >= 2; }
+    void put(const Corner& corner) noexcept { *next_++ = corner; }
+    void finish() noexcept {
+        *next_ = kSentinel;
+        out_->size = static_cast<std::size_t>(next_ - out_->corners.data());
+    }
+
+private:
+    Polyline* out_;
+    Corner* next_;
 };
 
-// Calls visit(piece) for each linear piece of the aggregated set over [minimum, maximum], left
-// to right, when the set is exactly piecewise linear: every term piecewise linear, Minimum or
-// AlgebraicProduct implication, Maximum aggregation. Returns false otherwise, or when the set
-// has more pieces than the fixed scratch space holds. Allocates nothing.
-template <class Visitor>
-bool for_each_linear_piece(const FuzzyOutput& output, double minimum, double maximum, Visitor&& visit) {
-    if (!(output.aggregation == SNorm::maximum()) || output.terms.size() > kMaxTerms || !(minimum < maximum)) {
-        return false;
-    }
-    const auto min_implication = TNorm::minimum().function();
-    const auto product_implication = TNorm::algebraic_product().function();
-    std::array<double, kMaxBreakpoints> xs;
-    std::size_t n = 0;
-    const auto add = [&](double x) {
-        if (x > minimum && x < maximum && n < kMaxBreakpoints) xs[n++] = x;
-        return n < kMaxBreakpoints;
-    };
-    xs[n++] = minimum;
-    xs[n++] = maximum;
-    for (const ActivatedTerm& activated : output.terms) {
-        const auto vertices = activated.term->vertices();
-        if (vertices.empty()) return false;
-        if (activated.implication != min_implication && activated.implication != product_implication) return false;
-        for (std::size_t v = 0; v < vertices.size(); ++v) {
-            if (!add(vertices[v].x)) return false;
-            // Clipping at the degree adds a corner where a segment crosses that level.
-            if (activated.implication == min_implication && v + 1 < vertices.size()) {
-                const Vertex& a = vertices[v];
-                const Vertex& b = vertices[v + 1];
-                const double w = activated.degree;
-                if ((a.y < w && b.y > w) || (a.y > w && b.y < w)) {
-                    if (!add(a.x + (w - a.y) * (b.x - a.x) / (b.y - a.y))) return false;
-                }
-            }
+// Twice the area and six times the first moment of the trapezoids between consecutive
+// corners (the factors are applied once, at the end).
+class MomentSink {
+public:
+    [[nodiscard]] static bool room_for_two() noexcept { return true; }
+    void put(const Corner& corner) noexcept {
+        if (started_) {
+            const double h = corner.x - x_;
+            twice_area_ += h * (y_ + corner.left);
+            six_moment_ += h * (x_ * (2.0 * y_ + corner.left) + corner.x * (y_ + 2.0 * corner.left));
         }
+        started_ = true;
+        x_ = corner.x;
+        y_ = corner.right;
     }
-    std::sort(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(n));
-    n = static_cast<std::size_t>(std::unique(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(n)) - xs.begin());
+    void finish() noexcept {}
+    void put_all(const Polyline& p) noexcept {
+        for (std::size_t i = 0; i < p.size; ++i) put(p.corners[i]);
+    }
+    // The centroid's x (from the range's minimum), NaN without area.
+    [[nodiscard]] double centroid() const noexcept {
+        return twice_area_ > 0.0 ? six_moment_ / (3.0 * twice_area_) : std::numeric_limits<double>::quiet_NaN();
+    }
+    [[nodiscard]] double area() const noexcept { return 0.5 * twice_area_; }
 
-    std::array<Line, kMaxTerms> lines;
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-        const double x0 = xs[i];
-        const double x1 = xs[i + 1];
-        const double width = x1 - x0;
-        // Inside (x0, x1) every implied term is one line (jumps happen only at breakpoints):
-        // two interior samples give it exactly.
-        const double p = x0 + width / 3.0;
-        const double q = x0 + 2.0 * width / 3.0;
-        // Breakpoints a few ulps apart (a clipping corner landing on another term's corner up
-        // to rounding) leave no room for two distinct samples: the slope would be 0/0. Such an
-        // interval holds no area worth the name (width * height, both tiny); skip it.
-        if (!(x0 < p && p < q && q < x1)) continue;
-        for (std::size_t t = 0; t < output.terms.size(); ++t) {
-            const double yp = output.terms[t].membership(p);
-            const double yq = output.terms[t].membership(q);
-            const double slope = (yq - yp) / (q - p);
-            lines[t] = Line{yp - slope * (p - x0), slope};
+private:
+    bool started_ = false;
+    double x_ = 0.0;
+    double y_ = 0.0;
+    double twice_area_ = 0.0;
+    double six_moment_ = 0.0;
+};
+
+// max(a, b) into the sink, a and b over the same range (same first and last x). Between
+// consecutive x of the union both are linear, so they cross there exactly when their
+// difference changes sign strictly, at the x where it is zero. False when it does not fit.
+template <class Sink>
+bool merge_max(const Polyline& a, const Polyline& b, Sink& sink) noexcept {
+    Sink out = sink;  // a local copy stays in registers; the caller's may alias the corners
+    const Corner* pa = a.corners.data();
+    const Corner* pb = b.corners.data();
+    const Corner* const end_a = pa + a.size;
+    const Corner* const end_b = pb + b.size;
+    // The previous x of the union, and both functions' values just right of it.
+    double x = pa->x;
+    double right_a = pa->right;
+    double right_b = pb->right;
+    out.put(Corner{x, std::max(pa->left, pb->left), std::max(right_a, right_b)});
+    ++pa;
+    ++pb;
+    // Branches, not selects, below: measured faster (the interpolation's division is then
+    // done only where one polyline has no corner).
+    while (pa != end_a || pb != end_b) {
+        if (!out.room_for_two()) return false;
+        // Both end at the range's maximum, so they run out together; should one run out
+        // first anyway, its sentinel (at +infinity, value 0) keeps its last value.
+        const double next_x = std::min(pa->x, pb->x);
+        double left_a, next_right_a, left_b, next_right_b;
+        if (pa->x == next_x) {
+            left_a = pa->left;
+            next_right_a = pa->right;
+            ++pa;
+        } else {
+            left_a = next_right_a = interpolate(pa[-1].x, pa[-1].right, pa->x, pa->left, next_x);
         }
-        // Walk the upper envelope (a convex chain) from left to right.
-        double x = x0;
-        while (x < x1) {
-            // The line that leads right of x: the steepest of those (nearly) highest at x. Near
-            // ties matter: at a crossing that rounding puts a hair left of x, the line that is
-            // about to win must be taken now, or its crossing would seem to lie behind us.
-            constexpr double kTie = 1e-12;
-            double highest = -1.0;
-            for (std::size_t t = 0; t < output.terms.size(); ++t) {
-                highest = std::max(highest, lines[t].y0 + lines[t].slope * (x - x0));
-            }
-            std::size_t best = output.terms.size();
-            double best_y = 0.0;
-            for (std::size_t t = 0; t < output.terms.size(); ++t) {
-                const double y = lines[t].y0 + lines[t].slope * (x - x0);
-                if (y >= highest - kTie && (best == output.terms.size() || lines[t].slope > lines[best].slope)) {
-                    best = t;
-                    best_y = y;
-                }
-            }
-            if (best == output.terms.size()) return false;  // no finite line: sample instead
-            double next = x1;
-            for (std::size_t t = 0; t < output.terms.size(); ++t) {
-                if (lines[t].slope <= lines[best].slope) continue;
-                const double y = lines[t].y0 + lines[t].slope * (x - x0);
-                const double crossing = x + (best_y - y) / (lines[t].slope - lines[best].slope);
-                if (crossing > x && crossing < next) next = crossing;
-            }
-            const double y_end = lines[best].y0 + lines[best].slope * (next - x0);
-            visit(LinearPiece{x, std::max(best_y, 0.0), next, std::max(y_end, 0.0)});
-            x = next;
+        if (pb->x == next_x) {
+            left_b = pb->left;
+            next_right_b = pb->right;
+            ++pb;
+        } else {
+            left_b = next_right_b = interpolate(pb[-1].x, pb[-1].right, pb->x, pb->left, next_x);
         }
+        const double d0 = right_a - right_b;
+        const double d1 = left_a - left_b;
+        if (d0 * d1 < 0.0) {
+            const double t = d0 / (d0 - d1);
+            const double y = right_a + (left_a - right_a) * t;
+            out.put(Corner{std::clamp(x + (next_x - x) * t, x, next_x), y, y});
+        }
+        out.put(Corner{next_x, std::max(left_a, left_b), std::max(next_right_a, next_right_b)});
+        x = next_x;
+        right_a = next_right_a;
+        right_b = next_right_b;
     }
+    out.finish();
+    sink = out;
+    return true;
+}
+
+// Builds the aggregated set one term at a time in three stack polylines: the envelope so far,
+// the implied term, the merge result (which the envelope then becomes).
+class Aggregate {
+public:
+    Aggregate() = default;
+    Aggregate(const Aggregate&) = delete;  // its pointers point into itself
+    Aggregate& operator=(const Aggregate&) = delete;
+
+    // Adds a term's shape implied at degree (> 0); false when the set outgrows the scratch.
+    bool add(std::span<const Corner> shape, double degree, bool clip) noexcept {
+        if (empty_) {
+            empty_ = false;
+            return imply(shape, degree, clip, *envelope_);
+        }
+        if (!imply(shape, degree, clip, *term_)) return false;
+        PolylineSink sink(*merged_);
+        if (!merge_max(*envelope_, *term_, sink)) return false;
+        std::swap(envelope_, merged_);
+        return true;
+    }
+    // add() for the last term, summing the result's moments instead of storing it.
+    bool add_last(std::span<const Corner> shape, double degree, bool clip, MomentSink& moments) noexcept {
+        if (empty_) {
+            if (!add(shape, degree, clip)) return false;
+            moments.put_all(*envelope_);
+            return true;
+        }
+        return imply(shape, degree, clip, *term_) && merge_max(*envelope_, *term_, moments);
+    }
+    // Scratch for one shape, free until the next add().
+    [[nodiscard]] std::span<Corner> staging() noexcept { return merged_->corners; }
+    [[nodiscard]] const Polyline& set() const noexcept { return *envelope_; }
+
+private:
+    std::array<Polyline, 3> polylines_;
+    Polyline* envelope_ = &polylines_[0];
+    Polyline* term_ = &polylines_[1];
+    Polyline* merged_ = &polylines_[2];
+    bool empty_ = true;
+};
+
+// The x splitting the area of p in halves (from the range's minimum), NaN without area.
+double bisector(const Polyline& p) noexcept {
+    MomentSink moments;
+    moments.put_all(p);
+    const double area = moments.area();
+    if (!(area > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+    const double half = 0.5 * area;
+    double cumulative = 0.0;
+    for (std::size_t i = 1; i < p.size; ++i) {
+        const Corner& a = p.corners[i - 1];
+        const Corner& b = p.corners[i];
+        const double h = b.x - a.x;
+        const double piece = 0.5 * h * (a.right + b.left);
+        if (cumulative + piece < half) {
+            cumulative += piece;
+            continue;
+        }
+        // Solve a.right t + s t^2 / 2 = need for t in [0, h], s the slope, in the form
+        // without cancellation: t = 2 need / (a.right + sqrt(a.right^2 + 2 s need)).
+        const double need = half - cumulative;
+        const double slope = h > 0.0 ? (b.left - a.right) / h : 0.0;
+        const double denominator = a.right + std::sqrt(std::max(a.right * a.right + 2.0 * slope * need, 0.0));
+        const double t = denominator > 0.0 ? 2.0 * need / denominator : 0.0;
+        return a.x + std::clamp(t, 0.0, h);
+    }
+    return p.corners[p.size - 1].x;  // rounding left the half a hair beyond the total
+}
+
+bool valid_range(double minimum, double maximum) noexcept {
+    return minimum < maximum && std::isfinite(maximum - minimum);
+}
+
+// What both entry points share: `count` terms, term t implied at degree(t) by clip(t), its
+// shape over the range shape(t, staging) (written to staging unless it exists already; empty
+// when it does not fit). u: the result measured from the range's minimum. A degree <= 0 (or
+// NaN: no comparison holds) adds nothing, as both implications give <= 0 there, below the
+// aggregation's start at 0; an infinite one is left to sampling.
+template <class Shape, class Degree, class Clip>
+bool integrate(ExactKind kind, std::size_t count, Shape shape, Degree degree, Clip clip, double& u) noexcept {
+    std::size_t end = count;  // one past the last term that adds anything
+    while (end > 0 && !(degree(end - 1) > 0.0)) --end;
+    u = std::numeric_limits<double>::quiet_NaN();
+    if (end == 0) return true;
+    Aggregate aggregate;
+    const std::size_t stored = kind == ExactKind::centroid ? end - 1 : end;
+    for (std::size_t t = 0; t < stored; ++t) {
+        if (!(degree(t) > 0.0)) continue;
+        if (!(degree(t) < kInfinity)) return false;
+        const std::span<const Corner> s = shape(t, aggregate.staging());
+        if (s.empty() || !aggregate.add(s, degree(t), clip(t))) return false;
+    }
+    if (kind == ExactKind::bisector) {
+        u = bisector(aggregate.set());
+        return true;
+    }
+    if (!(degree(end - 1) < kInfinity)) return false;
+    MomentSink moments;
+    const std::span<const Corner> s = shape(end - 1, aggregate.staging());
+    if (s.empty() || !aggregate.add_last(s, degree(end - 1), clip(end - 1), moments)) return false;
+    u = moments.centroid();
     return true;
 }
 
 }  // namespace
 
-bool exact_moments(const FuzzyOutput& output, double minimum, double maximum, double& area,
-                   double& moment) noexcept {
-    area = 0.0;
-    moment = 0.0;
-    return for_each_linear_piece(output, minimum, maximum, [&](const LinearPiece& piece) {
-        const double h = piece.x1 - piece.x0;
-        area += 0.5 * (piece.y0 + piece.y1) * h;
-        moment += h * (piece.x0 * (2.0 * piece.y0 + piece.y1) + piece.x1 * (piece.y0 + 2.0 * piece.y1)) / 6.0;
-    });
+std::size_t shape_over_range(std::span<const Vertex> v, double minimum, double maximum,
+                             std::span<Corner> out) noexcept {
+    const std::size_t n = v.size();
+    if (n == 0 || out.size() < n + 2 || !valid_range(minimum, maximum)) return 0;
+    std::size_t count = 0;
+    std::size_t j = 0;
+    while (j < n && !(v[j].x > minimum)) ++j;  // now v[j - 1].x <= minimum < v[j].x
+    const double first = j == 0   ? v[0].y
+                         : j == n ? v[n - 1].y
+                                  : interpolate(v[j - 1].x, v[j - 1].y, v[j].x, v[j].y, minimum);
+    out[count++] = Corner{0.0, first, first};
+    // Vertices inside the range; those sharing an x make one corner (a jump).
+    while (j < n && v[j].x < maximum) {
+        const double x = v[j].x;
+        const double left = v[j].y;
+        while (j + 1 < n && v[j + 1].x == x) ++j;
+        out[count++] = Corner{x - minimum, left, v[j].y};
+        ++j;
+    }
+    // Now v[j - 1].x < maximum <= v[j].x.
+    const double last = j == 0   ? v[0].y
+                        : j == n ? v[n - 1].y
+                                 : interpolate(v[j - 1].x, v[j - 1].y, v[j].x, v[j].y, maximum);
+    out[count++] = Corner{maximum - minimum, last, last};
+    return count;
 }
 
-bool exact_bisector(const FuzzyOutput& output, double minimum, double maximum, double& x) noexcept {
-    double area = 0.0;
-    double moment = 0.0;
-    if (!exact_moments(output, minimum, maximum, area, moment)) return false;
-    x = std::nan("");
-    if (!(area > 0.0)) return true;
-    const double half = 0.5 * area;
-    double cumulative = 0.0;
-    bool found = false;
-    for_each_linear_piece(output, minimum, maximum, [&](const LinearPiece& piece) {
-        if (found) return;
-        const double h = piece.x1 - piece.x0;
-        const double piece_area = 0.5 * (piece.y0 + piece.y1) * h;
-        if (cumulative + piece_area < half) {
-            cumulative += piece_area;
-            return;
-        }
-        // Solve cumulative + y0 t + s t^2 / 2 = half for t in [0, h], s the slope.
-        const double need = half - cumulative;
-        const double s = (piece.y1 - piece.y0) / h;
-        double t = 0.0;
-        if (std::abs(s) < 1e-300) {
-            t = piece.y0 > 0.0 ? need / piece.y0 : 0.0;
-        } else {
-            const double discriminant = std::max(piece.y0 * piece.y0 + 2.0 * s * need, 0.0);
-            t = (-piece.y0 + std::sqrt(discriminant)) / s;
-        }
-        x = piece.x0 + std::clamp(t, 0.0, h);
-        found = true;
-    });
+bool exact_defuzzify(ExactKind kind, const FuzzyOutput& output, double minimum, double maximum,
+                     double& x) noexcept {
+    if (!(output.aggregation == SNorm::maximum()) || !valid_range(minimum, maximum)) return false;
+    const auto min_implication = TNorm::minimum().function();
+    const auto product_implication = TNorm::algebraic_product().function();
+    for (const ActivatedTerm& activated : output.terms) {
+        if (activated.implication != min_implication && activated.implication != product_implication) return false;
+        if (!activated.term->is_piecewise_linear()) return false;
+    }
+    const std::span<const ActivatedTerm> terms = output.terms;
+    double u = 0.0;
+    const bool done = integrate(
+        kind, terms.size(),
+        [&](std::size_t t, std::span<Corner> staging) {
+            return staging.first(shape_over_range(terms[t].term->vertices(), minimum, maximum, staging));
+        },
+        [&](std::size_t t) { return terms[t].degree; },
+        [&](std::size_t t) { return terms[t].implication == min_implication; }, u);
+    if (!done) return false;
+    x = minimum + u;
+    return true;
+}
+
+bool exact_defuzzify(ExactKind kind, std::span<const Corner> corners, std::span<const std::uint32_t> shape_begin,
+                     std::span<const double> degrees, bool clip, double minimum, double& x) noexcept {
+    double u = 0.0;
+    const bool done = integrate(
+        kind, degrees.size(),
+        [&](std::size_t t, std::span<Corner>) {
+            return corners.subspan(shape_begin[t], shape_begin[t + 1] - shape_begin[t]);
+        },
+        [&](std::size_t t) { return degrees[t]; }, [&](std::size_t) { return clip; }, u);
+    if (!done) return false;
+    x = minimum + u;
     return true;
 }
 

@@ -433,11 +433,22 @@ double Evaluation::sampled_centroid(const Plan::Output& output,
     return moment / area;
 }
 
+bool Evaluation::exact_defuzzify(const Plan::Output& output, double& value) const noexcept {
+    const std::size_t terms = output.term_end - output.term_begin;
+    return detail::exact_defuzzify(
+        output.exact_kind, plan.exact_corners,
+        std::span<const std::uint32_t>(plan.exact_shape_begin).subspan(output.term_begin, terms + 1),
+        std::span<const double>(workspace.term_degrees_).subspan(output.term_begin, terms), output.exact_clip,
+        output.range.min, value);
+}
+
 double Evaluation::defuzzify(std::size_t o) const noexcept {
     const Plan::Output& output = plan.outputs[o];
     double value = std::numeric_limits<double>::quiet_NaN();
     if (output.weighted != nullptr) {
         value = output.weighted->combine(workspace.weighted_sums_[o], workspace.weight_sums_[o]);
+    } else if (output.exact && exact_defuzzify(output, value)) {
+        // value set
     } else {
         const std::span<const ActivatedTerm> terms = activated(o);
         if (!terms.empty() && output.sample_count > 0) {

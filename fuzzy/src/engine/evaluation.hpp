@@ -51,6 +51,10 @@ struct Evaluation {
     /// its activated terms.
     [[nodiscard]] double sampled_centroid(const Engine::Plan::Output& output,
                                           std::span<const ActivatedTerm> terms) const noexcept;
+    /// An exact output (output.exact) from its merged term degrees and precomputed shapes,
+    /// as its Centroid or Bisector would compute it; false when the set outgrows the scratch
+    /// space (the defuzzifier then runs as usual).
+    [[nodiscard]] bool exact_defuzzify(const Engine::Plan::Output& output, double& value) const noexcept;
     /// The crisp value of output `o` after all blocks ran.
     [[nodiscard]] double defuzzify(std::size_t o) const noexcept;
     /// The activated terms of a Mamdani output (valid until the next reset).

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "fuzzy/defuzzifier/bisector.hpp"
 #include "fuzzy/defuzzifier/centroid.hpp"
 #include "fuzzy/term/constant.hpp"
 
@@ -153,6 +154,54 @@ void build_sample_table(Plan& plan, Plan::Output& output) {
     output.sample_count = n;
 }
 
+// Whether an output's Centroid or Bisector can integrate precomputed shapes: exact mode,
+// terms merged by max under Minimum or AlgebraicProduct implication (so the merged degrees
+// are the whole aggregated set), every term piecewise linear.
+std::optional<detail::ExactKind> exact_kind(const Plan& plan, const Plan::Output& output) {
+    std::optional<detail::ExactKind> kind;
+    if (const auto* centroid = dynamic_cast<const Centroid*>(output.defuzzifier); centroid && centroid->exact()) {
+        kind = detail::ExactKind::centroid;
+    } else if (const auto* bisector = dynamic_cast<const Bisector*>(output.defuzzifier); bisector && bisector->exact()) {
+        kind = detail::ExactKind::bisector;
+    }
+    if (!kind || !output.merge_by_max || output.aggregation.function() != SNorm::maximum().function() ||
+        (output.implication != TNorm::minimum().function() &&
+         output.implication != TNorm::algebraic_product().function())) {
+        return std::nullopt;
+    }
+    for (std::size_t t = output.term_begin; t < output.term_end; ++t) {
+        if (!plan.output_terms[t]->is_piecewise_linear()) return std::nullopt;
+    }
+    return kind;
+}
+
+// Appends the shapes of an output's terms over its range to plan.exact_corners, and marks the
+// output exact, when exact_kind() allows and every clipped shape fits the scratch space.
+void build_exact_shapes(Plan& plan, Plan::Output& output) {
+    const std::size_t begin = plan.exact_corners.size();
+    const auto give_up = [&] {
+        plan.exact_corners.resize(begin);
+        for (std::size_t t = output.term_begin; t < output.term_end; ++t) plan.exact_shape_begin.push_back(to_u32(begin));
+    };
+    const std::optional<detail::ExactKind> kind = exact_kind(plan, output);
+    if (!kind) return give_up();
+    std::vector<detail::Corner> shape;
+    std::vector<std::uint32_t> starts;
+    for (std::size_t t = output.term_begin; t < output.term_end; ++t) {
+        const std::span<const Vertex> vertices = plan.output_terms[t]->vertices();
+        shape.resize(vertices.size() + 2);
+        const std::size_t count = detail::shape_over_range(vertices, output.range.min, output.range.max, shape);
+        // Clipping may add a corner per piece.
+        if (count == 0 || 2 * count > detail::kMaxCorners + 1) return give_up();
+        starts.push_back(to_u32(plan.exact_corners.size()));
+        plan.exact_corners.insert(plan.exact_corners.end(), shape.begin(), shape.begin() + static_cast<std::ptrdiff_t>(count));
+    }
+    plan.exact_shape_begin.insert(plan.exact_shape_begin.end(), starts.begin(), starts.end());
+    output.exact = true;
+    output.exact_kind = *kind;
+    output.exact_clip = output.implication == TNorm::minimum().function();
+}
+
 }  // namespace
 
 Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBlock>& blocks) {
@@ -258,11 +307,13 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
     for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
         Plan::Output& output = plan.outputs[o];
         build_sample_table(plan, output);
+        build_exact_shapes(plan, output);
         output.activated_begin = plan.activated_capacity;
         // A merged output holds at most one activated term per term.
         plan.activated_capacity += output.merge_by_max ? output.term_end - output.term_begin
                                                        : consequents_per_output[o];
     }
+    plan.exact_shape_begin.push_back(to_u32(plan.exact_corners.size()));
     return plan;
 }
 

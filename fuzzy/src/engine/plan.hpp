@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "defuzzifier/piecewise_linear.hpp"
 #include "engine/fuzzification.hpp"
 #include "fuzzy/engine.hpp"
 
@@ -39,6 +40,13 @@ struct Engine::Plan {
         // same sums). sample_count 0: no table.
         std::size_t sample_begin = 0;  // into sample_table, term-major
         int sample_count = 0;
+        // An exact Centroid or Bisector over piecewise-linear terms, merged by max with
+        // Minimum (clip) or AlgebraicProduct implication: every term's shape over the range
+        // is in exact_corners, computed once, and evaluation integrates the merged degrees
+        // without calling the terms or the defuzzifier (defuzzifier/piecewise_linear.hpp).
+        bool exact = false;
+        detail::ExactKind exact_kind = detail::ExactKind::centroid;
+        bool exact_clip = true;
     };
     // load_output reads the degree of an output term implied so far (chained engines).
     enum class Op : std::uint8_t { load, load_output, conjunction, disjunction };
@@ -102,6 +110,10 @@ struct Engine::Plan {
     std::vector<CompiledRule> rules;
     std::vector<Block> blocks;
     std::vector<double> sample_table;
+    /// Output term slot t's shape over its output's range is exact_corners[exact_shape_begin[t],
+    /// exact_shape_begin[t + 1]) (empty for the terms of outputs that are not exact).
+    std::vector<detail::Corner> exact_corners;
+    std::vector<std::uint32_t> exact_shape_begin;
     std::size_t max_stack = 1;
     std::size_t activated_capacity = 0;
     std::size_t max_terms_per_input = 1;
