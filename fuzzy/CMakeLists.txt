@@ -53,3 +53,4 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzzyConfig.cmake
 file(RELATIVE_PATH FUZZY_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
 configure_file(cmake/fuzzy.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fuzzy.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzzy.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+set_source_files_properties(src/defuzzifier/piecewise_linear.cpp src/engine/evaluation.cpp PROPERTIES COMPILE_OPTIONS -g) # TEMP

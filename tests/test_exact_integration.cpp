@@ -85,3 +85,38 @@ TEST_CASE("Exact mode samples what is not piecewise linear", "[defuzzifier][exac
     CHECK(run("Centroid", 0, terms, 0, 8) == Approx(4.0).margin(1e-9));
     CHECK(run("Centroid", 0, terms, 0, 8) == run("Centroid", fuzzy::kDefaultResolution, terms, 0, 8));
 }
+
+TEST_CASE("Exact integration agrees with sampling on degenerate sets", "[defuzzifier][exact]") {
+    // Vertical edges, terms touching or crossing the range ends, identical terms, degree 1
+    // and tiny degrees, both implications. The envelope walk this replaced got some of these
+    // wrong (a degree of 1e-12 fell under its tie tolerance): trials 197, 234 and 454 of seed 77.
+    std::mt19937_64 rng(77);
+    const auto min = TNorm::minimum().function();
+    const auto product = TNorm::algebraic_product().function();
+    const double lo = 0.0, hi = 10.0;
+    const std::vector<std::vector<double>> shapes{
+        {0, 0, 5}, {5, 10, 10}, {2, 2, 2.5}, {-3, 4, 13}, {0, 10}, {3, 7}};
+    for (int trial = 0; trial < 500; ++trial) {
+        std::vector<std::shared_ptr<const fuzzy::Term>> owned;
+        std::vector<ActivatedTerm> terms;
+        const int count = std::uniform_int_distribution<int>(1, 5)(rng);
+        for (int i = 0; i < count; ++i) {
+            const int pick = std::uniform_int_distribution<int>(0, 6)(rng);
+            if (pick == 6 && !owned.empty()) {
+                owned.push_back(owned.back());  // an identical term
+            } else if (pick >= 4) {
+                owned.push_back(fuzzy::make_term("Rectangle", shapes[static_cast<std::size_t>(4 + pick % 2)]));
+            } else {
+                owned.push_back(pick == 3 ? fuzzy::make_term("Trapezoid", std::vector<double>{-3, 4, 4, 13})
+                                          : fuzzy::make_term("Triangle", shapes[static_cast<std::size_t>(pick)]));
+            }
+            const double degrees[] = {1.0, 1e-12, 0.5, std::uniform_real_distribution<double>(0.0, 1.0)(rng)};
+            terms.push_back({owned.back().get(), degrees[std::uniform_int_distribution<int>(0, 3)(rng)],
+                             rng() % 2 ? min : product});
+        }
+        INFO("trial " << trial);
+        // 10^5 midpoints: O(h) = 1e-4 of the range at jumps.
+        CHECK(run("Centroid", 0, terms, lo, hi) == Approx(run("Centroid", 100'000, terms, lo, hi)).margin(1e-3));
+        CHECK(run("Bisector", 0, terms, lo, hi) == Approx(run("Bisector", 100'000, terms, lo, hi)).margin(1e-3));
+    }
+}
