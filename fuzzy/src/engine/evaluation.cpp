@@ -447,9 +447,8 @@ double Evaluation::defuzzify(std::size_t o) const noexcept {
     double value = std::numeric_limits<double>::quiet_NaN();
     if (output.weighted != nullptr) {
         value = output.weighted->combine(workspace.weighted_sums_[o], workspace.weight_sums_[o]);
-    } else if (output.exact && exact_defuzzify(output, value)) {
-        // value set
-    } else {
+    } else if (!(output.exact && exact_defuzzify(output, value))) {
+        // Not exact, or the exact set outgrew its scratch space: the defuzzifier as usual.
         const std::span<const ActivatedTerm> terms = activated(o);
         if (!terms.empty() && output.sample_count > 0) {
             value = sampled_centroid(output, terms);
