@@ -610,6 +610,15 @@ void Evaluation::merged_sums(std::size_t o, double& weighted_sum, double& weight
     }
 }
 
+bool Evaluation::exact_defuzzify(const Plan::Output& output, double& value) const noexcept {
+    const std::size_t terms = output.term_end - output.term_begin;
+    return detail::exact_defuzzify(
+        output.exact_kind, plan.exact_corners,
+        std::span<const std::uint32_t>(plan.exact_shape_begin).subspan(output.term_begin, terms + 1),
+        std::span<const double>(workspace.term_degrees_).subspan(output.term_begin, terms), output.exact_clip,
+        output.range.min, value);
+}
+
 double Evaluation::defuzzify(std::size_t o) const noexcept {
     const Plan::Output& output = plan.outputs[o];
     double value = std::numeric_limits<double>::quiet_NaN();
@@ -624,7 +633,8 @@ double Evaluation::defuzzify(std::size_t o) const noexcept {
             case Plan::WeightedCombine::sum: value = weight_sum > 0.0 ? weighted_sum : value; break;
             case Plan::WeightedCombine::other: value = output.weighted->combine(weighted_sum, weight_sum); break;
         }
-    } else {
+    } else if (!(output.exact && exact_defuzzify(output, value))) {
+        // Not exact, or the exact set outgrew its scratch space: the defuzzifier as usual.
         const std::span<const ActivatedTerm> terms = activated(o);
         if (!terms.empty() && output.sample_count > 0) {
             value = sampled_centroid(output, terms);

@@ -62,6 +62,10 @@ struct Evaluation {
     [[nodiscard]] double deferred_weighted_sum(std::size_t o) const noexcept;
     /// The sums of an output with `merge`: equal consequent values merged first.
     void merged_sums(std::size_t o, double& weighted_sum, double& weight_sum) const noexcept;
+    /// An exact output (output.exact) from its merged term degrees and precomputed shapes,
+    /// as its Centroid or Bisector would compute it; false when the set outgrows the scratch
+    /// space (the defuzzifier then runs as usual).
+    [[nodiscard]] bool exact_defuzzify(const Engine::Plan::Output& output, double& value) const noexcept;
     /// The crisp value of output `o` after all blocks ran; outputs are defuzzified in order,
     /// each after the ones before it (a deferred output reads their values).
     [[nodiscard]] double defuzzify(std::size_t o) const noexcept;

@@ -24,12 +24,14 @@ SetMoments moments(const ActivatedTerm& implied, Range range, const Defuzzifier*
     // An output that integrates exactly describes each implied set exactly too, so that a
     // rule's value is the centroid its output would take if it fired alone.
     const auto* integral = dynamic_cast<const IntegralDefuzzifier*>(defuzzifier);
+    const FuzzyOutput alone{std::span(&implied, 1)};
     double area = 0.0;
-    double first_moment = 0.0;
+    double centroid = 0.0;
     if (integral != nullptr && integral->exact() &&
-        detail::exact_moments(FuzzyOutput{std::span(&implied, 1)}, range.min, range.max, area, first_moment)) {
+        detail::exact_defuzzify(detail::ExactKind::area, alone, range.min, range.max, area) &&
+        detail::exact_defuzzify(detail::ExactKind::centroid, alone, range.min, range.max, centroid)) {
         result.area = area;
-        if (area > 0.0) result.centroid = first_moment / area;
+        result.centroid = centroid;
         return result;
     }
     const double dx = (range.max - range.min) / kExplainSamples;
