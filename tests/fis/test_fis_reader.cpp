@@ -291,6 +291,15 @@ TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[
                 name.find("sugeno_tip_calculator") != std::string::npos) {
                 CHECK(difference > 1e-3);
                 ++differing;
+                // Read as fuzzylite reads its own exports, they are the FLL's engines again:
+                // the FLL tolerance (1e-5: activations below fuzzylite's 1e-6 threshold fire
+                // here, as in the FLL tables).
+                fuzzy::FisOptions as_fuzzylite = options;
+                as_fuzzylite.fuzzylite_dialect = true;
+                const double again = max_difference(fuzzy::load_fis(entry.path(), as_fuzzylite), table);
+                std::cout << "fis fuzzylite " << name << " (fuzzylite_dialect): max difference " << again << "\n";
+                CHECK(again <= 1e-5);
+                ++loaded;
                 continue;
             }
             CHECK(difference <= tolerance);
@@ -298,6 +307,16 @@ TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[
         } catch (const fuzzy::Error& error) {
             std::cout << "fis fuzzylite " << name << ": refused: " << error.what() << "\n";
             const std::string what = error.what();
+            if (what.find("'dsigmf' is max(0, min(1, s1 - s2))") != std::string::npos) {
+                // fuzzylite's own export of its SigmoidDifference: as fuzzylite reads it, the FLL's engine.
+                fuzzy::FisOptions as_fuzzylite = options;
+                as_fuzzylite.fuzzylite_dialect = true;
+                const double again = max_difference(fuzzy::load_fis(entry.path(), as_fuzzylite), read_table(fld));
+                std::cout << "fis fuzzylite " << name << " (fuzzylite_dialect): max difference " << again << "\n";
+                CHECK(again <= 5e-9);  // the FLL twin's tolerance (AllTerms: Centroid 200, 9 decimals)
+                ++loaded;
+                continue;
+            }
             // Each refusal is one of the documented ones (docs/formats.md).
             const bool known = what.find("a fuzzylite extension) is not supported") != std::string::npos ||
                                what.find("is not supported yet") != std::string::npos ||
@@ -307,7 +326,7 @@ TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[
             CHECK(known);
         }
     }
-    CHECK(loaded == 8);
+    CHECK(loaded == 11);
     CHECK(differing == 2);
 }
 #endif

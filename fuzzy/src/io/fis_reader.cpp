@@ -498,6 +498,8 @@ private:
             block.rule_locations.push_back("line " + std::to_string(raw.where.line));
         }
         definition.rule_blocks.push_back(std::move(block));
+        // fuzzylite hedges a rule's degree in place, consequent after consequent.
+        if (options_.fuzzylite_dialect) definition.consequent_hedging = ConsequentHedging::cumulative;
         return definition;
     }
 
@@ -621,7 +623,7 @@ private:
             fail(mf.parameters_at, "'" + mf.type + "' expects " + std::to_string(known->parameters) + " parameters [" +
                                        std::string(known->meaning) + "], got " + std::to_string(values.size()));
         }
-        if (mf.type == "dsigmf") {
+        if (mf.type == "dsigmf" && !options_.fuzzylite_dialect) {
             // Octave clips s1 - s2 to [0, 1]; our SigmoidDifference is |s1 - s2| (fuzzylite's).
             // They agree where s1 >= s2 everywhere: equal slopes with the rising one first.
             const bool rising_first = values[0] == values[2] && ((values[0] > 0.0 && values[1] <= values[3]) ||
@@ -700,6 +702,17 @@ private:
                             " refers to no MF");
         }
         std::string prefix;
+        if (options_.fuzzylite_dialect) {
+            if (hedge != 0.0) {
+                prefix = fuzzylite_hedge(hedge);
+                if (prefix.empty()) {
+                    fail(where, "fuzzylite's FIS reading has no hedge for ." + hedge_digits(hedge) +
+                                    "; it knows .05 (somewhat), .20 (very), .30 (extremely) and .40 (very very)");
+                }
+            }
+            if (negated) prefix = "not " + prefix;
+            return prefix + terms[index - 1].name;
+        }
         if (consequent && !sugeno && (negated || hedge != 0.0)) {
             // Octave hedges and negates the consequent MF itself before implication
             // (min(w, 1 - mu(x))); our consequent hedges reshape the rule's activation.
@@ -720,6 +733,15 @@ private:
         }
         if (negated) prefix = "not " + prefix;
         return prefix + terms[index - 1].name;
+    }
+
+    /// fuzzylite's hedge names for an index's fraction (FisImporter); empty if none.
+    static std::string fuzzylite_hedge(double hedge) {
+        if (hedge == 0.5) return "somewhat ";
+        if (hedge == 2.0) return "very ";
+        if (hedge == 3.0) return "extremely ";
+        if (hedge == 4.0) return "very very ";
+        return {};
     }
 
     /// Our hedges, as rule text, that raise a degree to `power`; empty if none do.

@@ -24,6 +24,13 @@ struct FisOptions {
     /// are equal are merged first, their weights combined by AggMethod
     /// (`WeightedDefuzzifier::merge`), which changes the result for 'max' and 'probor'.
     bool octave_sugeno_aggregation = false;
+    /// Read the file as fuzzylite 6's FIS importer does (which is how fuzzylite's own FIS
+    /// exports mean it): hedge codes .05 somewhat, .20 very, .30 extremely (fuzzylite's
+    /// S-curve, not mu^3), .40 very very, in antecedents and consequents alike, each consequent
+    /// hedge applied to the rule's degree and passed on to the next consequent (cumulative
+    /// consequent hedging), and `dsigmf` as |s1 - s2| (fuzzylite's SigmoidDifference) whatever
+    /// its parameters. false (the default): MATLAB's and Octave's meaning (docs/formats.md).
+    bool fuzzylite_dialect = false;
 };
 
 /// Reads an engine in MATLAB's (and Octave fuzzy-logic-toolkit's) FIS format: the [System],
