@@ -90,6 +90,17 @@ Engine load_any(const std::string& path, const std::string& format) {
     if (chosen == "fll") return load_fll_from_string(text, source);
     if (chosen == "fcl") return load_fcl_from_string(text, source);
     if (chosen == "fis") return load_fis_from_string(text, source);
+    // FIS files as Octave's toolkit or fuzzylite mean them (fuzzy/io/fis_reader.hpp).
+    if (chosen == "fis-octave") {
+        FisOptions octave;
+        octave.octave_sugeno_aggregation = true;
+        return load_fis_from_string(text, source, octave);
+    }
+    if (chosen == "fis-fuzzylite") {
+        FisOptions fuzzylite;
+        fuzzylite.fuzzylite_dialect = true;
+        return load_fis_from_string(text, source, fuzzylite);
+    }
     return load_engine_from_string(text, source);
 }
 
@@ -97,9 +108,11 @@ void add_format_option(CLI::App& command, std::string& format) {
     command
         .add_option("--format", format,
                     "Rule file format: json, fll, fcl or fis (default: by extension, .fll is "
-                    "FLL, .fcl is FCL, .fis is FIS, else JSON)")
+                    "FLL, .fcl is FCL, .fis is FIS as MATLAB reads it, else JSON); fis-octave: "
+                    "Sugeno AggMethod as Octave's toolkit applies it; fis-fuzzylite: hedge codes "
+                    "and dsigmf as fuzzylite reads them")
         ->type_name("FORMAT")
-        ->check(CLI::IsMember({"json", "fll", "fcl", "fis"}));
+        ->check(CLI::IsMember(kInputFormats));
 }
 
 void write_output_file(const std::string& text, const std::string& path) {

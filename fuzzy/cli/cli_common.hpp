@@ -66,8 +66,12 @@ void add_decimals_option(CLI::App& command, NumberFormat& format);
 /// Reads and compiles a rule file; fuzzy::Error from the library passes through unchanged.
 [[nodiscard]] Engine load_engine_file(const std::string& path);
 
-/// The rule-file format to read `path` in: `format` when given ("json", "fll", "fcl" or
-/// "fis"), otherwise by extension: ".fll" is fuzzylite's FLL, ".fcl" is IEC 61131-7 FCL,
+/// The formats `--format` (and convert's `--from`) accept: "fis-octave" and "fis-fuzzylite"
+/// read a FIS file as Octave's toolkit and fuzzylite do (FisOptions).
+inline const std::vector<std::string> kInputFormats{"json", "fll", "fcl", "fis", "fis-octave", "fis-fuzzylite"};
+
+/// The rule-file format to read `path` in: `format` when given (one of kInputFormats),
+/// otherwise by extension: ".fll" is fuzzylite's FLL, ".fcl" is IEC 61131-7 FCL,
 /// ".fis" MATLAB's FIS, anything else (stdin too) the project's JSON.
 [[nodiscard]] std::string input_format_of(const std::string& path, const std::string& format);
 
@@ -75,7 +79,7 @@ void add_decimals_option(CLI::App& command, NumberFormat& format);
 /// dispatches on the format, so every subcommand reads the same files.
 [[nodiscard]] Engine load_any(const std::string& path, const std::string& format);
 
-/// Adds the shared --format option (json|fll|fcl|fis), which overrides the file's extension.
+/// Adds the shared --format option (kInputFormats), which overrides the file's extension.
 void add_format_option(CLI::App& command, std::string& format);
 
 /// Writes `text` to `path`, or to stdout when `path` is empty or "-"; UsageError on failure.

@@ -49,9 +49,9 @@ Command add_convert_command(CLI::App& parent) {
         ->required();
     command->add_option("--from", options->from,
                         "Input format (default: by extension, .fll is FLL, .fcl is FCL, .fis is FIS, "
-                        "else JSON)")
+                        "else JSON; also fis-octave, fis-fuzzylite: see --help of eval)")
         ->type_name("FORMAT")
-        ->check(CLI::IsMember({"json", "fll", "fcl", "fis"}));
+        ->check(CLI::IsMember(kInputFormats));
     command->add_option("--to", options->to, "Output format (default: by the output's extension)")
         ->type_name("FORMAT")
         ->check(CLI::IsMember({"json", "fll", "fcl", "fis"}));

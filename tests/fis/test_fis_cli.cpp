@@ -49,3 +49,21 @@ TEST_CASE("fis cli: convert and export write FIS, and refuse what FIS cannot say
     CHECK(refused.status != 0);
     CHECK(contains(refused.err, "cannot write as FIS: output 'alpha' with exact Centroid: FIS cannot record a resolution"));
 }
+
+TEST_CASE("fis cli: --format fis-octave and fis-fuzzylite read a FIS file as those tools do", "[fis][cli]") {
+    const std::string heart = std::string(FUZZY_FIS_TESTS_DIR) + "/octave/heart_disease_risk.fis";
+    // tests/fis/reference: at LDL 105, HDL 60 the toolkit's evalfis gives 1.6666666666666667
+    // (equal rule outputs merged by AggMethod='max'); MATLAB's reading, 2.0833333333333335.
+    const RunResult matlab = fuzzy_tool({"eval", heart, "LDL_Level=105", "HDL_Level=60", "--decimals", "12"});
+    CHECK(matlab.out == "Heart_Disease_Risk = 2.083333333333\n");
+    const RunResult octave =
+        fuzzy_tool({"eval", heart, "--format", "fis-octave", "LDL_Level=105", "HDL_Level=60", "--decimals", "12"});
+    CHECK(octave.out == "Heart_Disease_Risk = 1.666666666667\n");
+    // The merging survives conversion to JSON, which names it.
+    const RunResult json = fuzzy_tool({"export", heart, "--format", "fis-octave", "--to", "json"});
+    REQUIRE(json.status == 0);
+    CHECK(contains(json.out, "\"merge\": \"Maximum\""));
+    const RunResult unknown = fuzzy_tool({"eval", heart, "--format", "fis-matlab", "LDL_Level=105", "HDL_Level=60"});
+    CHECK(unknown.status != 0);
+    CHECK(contains(unknown.err, "fis-matlab not in {json,fll,fcl,fis,fis-octave,fis-fuzzylite}"));
+}
