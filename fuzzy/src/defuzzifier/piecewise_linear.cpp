@@ -142,21 +142,20 @@ bool merge_max(const Polyline& a, const Polyline& b, Sink& sink) noexcept {
         // Both end at the range's maximum, so they run out together; should one run out
         // first anyway, its sentinel (at +infinity, value 0) keeps its last value.
         const double next_x = std::min(pa->x, pb->x);
+        // One polyline's values just left and right of next_x: its corner there (then the
+        // next one), or a point on its current segment.
+        const auto advance = [next_x](const Corner*& p, double& left, double& next_right) {
+            if (p->x == next_x) {
+                left = p->left;
+                next_right = p->right;
+                ++p;
+            } else {
+                left = next_right = interpolate(p[-1].x, p[-1].right, p->x, p->left, next_x);
+            }
+        };
         double left_a, next_right_a, left_b, next_right_b;
-        if (pa->x == next_x) {
-            left_a = pa->left;
-            next_right_a = pa->right;
-            ++pa;
-        } else {
-            left_a = next_right_a = interpolate(pa[-1].x, pa[-1].right, pa->x, pa->left, next_x);
-        }
-        if (pb->x == next_x) {
-            left_b = pb->left;
-            next_right_b = pb->right;
-            ++pb;
-        } else {
-            left_b = next_right_b = interpolate(pb[-1].x, pb[-1].right, pb->x, pb->left, next_x);
-        }
+        advance(pa, left_a, next_right_a);
+        advance(pb, left_b, next_right_b);
         const double d0 = right_a - right_b;
         const double d1 = left_a - left_b;
         if (d0 * d1 < 0.0) {
