@@ -83,6 +83,13 @@ std::string input_format_of(const std::string& path, const std::string& format) 
     return "json";
 }
 
+FisOptions fuzzylite_fis_options() {
+    // fuzzylite reads DefuzzMethod as its own defuzzifier: 100 samples at midpoints.
+    FisOptions fuzzylite{kFuzzyliteDefaultResolution, Sampling::midpoints};
+    fuzzylite.fuzzylite_dialect = true;
+    return fuzzylite;
+}
+
 Engine load_any(const std::string& path, const std::string& format) {
     const std::string text = read_input_file(path);
     const std::string source = path == "-" ? "<stdin>" : path;
@@ -96,11 +103,7 @@ Engine load_any(const std::string& path, const std::string& format) {
         octave.octave_sugeno_aggregation = true;
         return load_fis_from_string(text, source, octave);
     }
-    if (chosen == "fis-fuzzylite") {
-        FisOptions fuzzylite;
-        fuzzylite.fuzzylite_dialect = true;
-        return load_fis_from_string(text, source, fuzzylite);
-    }
+    if (chosen == "fis-fuzzylite") return load_fis_from_string(text, source, fuzzylite_fis_options());
     return load_engine_from_string(text, source);
 }
 
@@ -109,8 +112,9 @@ void add_format_option(CLI::App& command, std::string& format) {
         .add_option("--format", format,
                     "Rule file format: json, fll, fcl or fis (default: by extension, .fll is "
                     "FLL, .fcl is FCL, .fis is FIS as MATLAB reads it, else JSON); fis-octave: "
-                    "Sugeno AggMethod as Octave's toolkit applies it; fis-fuzzylite: hedge codes "
-                    "and dsigmf as fuzzylite reads them")
+                    "Sugeno AggMethod as Octave's toolkit applies it; fis-fuzzylite: FIS as fuzzylite "
+                    "means it (its hedge codes, dsigmf, 'function' MFs, Type='tsukamoto' and "
+                    "'hybrid', 100 midpoint samples)")
         ->type_name("FORMAT")
         ->check(CLI::IsMember(kInputFormats));
 }

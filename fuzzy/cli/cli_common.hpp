@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "fuzzy/engine.hpp"
+#include "fuzzy/io/fis_reader.hpp"
 
 namespace fuzzy::cli {
 
@@ -74,6 +75,9 @@ inline const std::vector<std::string> kInputFormats{"json", "fll", "fcl", "fis",
 /// otherwise by extension: ".fll" is fuzzylite's FLL, ".fcl" is IEC 61131-7 FCL,
 /// ".fis" MATLAB's FIS, anything else (stdin too) the project's JSON.
 [[nodiscard]] std::string input_format_of(const std::string& path, const std::string& format);
+
+/// How "fis-fuzzylite" reads (and writes) FIS: fuzzylite's dialect, sampling as fuzzylite does.
+[[nodiscard]] FisOptions fuzzylite_fis_options();
 
 /// Reads and compiles a rule file in either format (see input_format_of); the one place that
 /// dispatches on the format, so every subcommand reads the same files.

@@ -52,9 +52,11 @@ Command add_convert_command(CLI::App& parent) {
                         "else JSON; also fis-octave, fis-fuzzylite: see --help of eval)")
         ->type_name("FORMAT")
         ->check(CLI::IsMember(kInputFormats));
-    command->add_option("--to", options->to, "Output format (default: by the output's extension)")
+    command->add_option("--to", options->to,
+                        "Output format (default: by the output's extension); fis-fuzzylite: FIS in "
+                        "fuzzylite's dialect, to be read with --format fis-fuzzylite")
         ->type_name("FORMAT")
-        ->check(CLI::IsMember({"json", "fll", "fcl", "fis"}));
+        ->check(CLI::IsMember({"json", "fll", "fcl", "fis", "fis-fuzzylite"}));
     return {command, [options] {
                 // Decided before reading, so a usage error never costs a parse.
                 const std::string to = output_format_of(*options);
@@ -63,6 +65,7 @@ Command add_convert_command(CLI::App& parent) {
                 const std::string text = to == "fll"   ? to_fll(engine)
                                          : to == "fcl" ? to_fcl(engine)
                                          : to == "fis" ? to_fis(engine)
+                                         : to == "fis-fuzzylite" ? to_fis(engine, fuzzylite_fis_options())
                                                        : to_json(engine);
                 write_output_file(text, options->output_path);
             }};

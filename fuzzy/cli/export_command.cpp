@@ -1,4 +1,4 @@
-// fuzzy export ENGINE.json [--to fll|json|fcl|fis] [-o FILE]
+// fuzzy export ENGINE.json [--to fll|json|fcl|fis|fis-fuzzylite] [-o FILE]
 
 #include <cerrno>
 #include <cstring>
@@ -35,7 +35,7 @@ Command add_export_command(CLI::App& parent) {
         ->required();
     command->add_option("--to", options->format, "Output format (default: fll)")
         ->type_name("FORMAT")
-        ->check(CLI::IsMember({"fll", "json", "fcl", "fis"}));
+        ->check(CLI::IsMember({"fll", "json", "fcl", "fis", "fis-fuzzylite"}));
     command->add_option("-o,--output", options->output_path, "Write to FILE instead of stdout")
         ->type_name("FILE");
     add_format_option(*command, options->input_format);
@@ -45,6 +45,7 @@ Command add_export_command(CLI::App& parent) {
                 const std::string text = options->format == "json"  ? to_json(engine)
                                          : options->format == "fcl" ? to_fcl(engine)
                                          : options->format == "fis" ? to_fis(engine)
+                                         : options->format == "fis-fuzzylite" ? to_fis(engine, fuzzylite_fis_options())
                                                                     : to_fll(engine);
                 write_output_file(text, options->output_path);
             }};

@@ -67,3 +67,58 @@ TEST_CASE("fis cli: --format fis-octave and fis-fuzzylite read a FIS file as tho
     CHECK(unknown.status != 0);
     CHECK(contains(unknown.err, "fis-matlab not in {json,fll,fcl,fis,fis-octave,fis-fuzzylite}"));
 }
+
+#ifdef FUZZY_FLL_EXAMPLES_DIR
+TEST_CASE("fis cli: --format fis-fuzzylite gives fuzzylite's numbers for its hybrid tipper", "[fis][cli][fuzzylite]") {
+    const std::string tipper = std::string(FUZZY_FLL_EXAMPLES_DIR) + "/hybrid/tipper.fis";
+    // A row of fuzzylite's hybrid/tipper.fld: service 3.548387097, food 6.129032258 give
+    // mTip 13.551156560 (Centroid, 100 midpoints) and tsTip 12.748635804 (WeightedAverage).
+    const RunResult eval = fuzzy_tool({"eval", tipper, "--format", "fis-fuzzylite", "service=3.548387097",
+                                       "food=6.129032258", "--decimals", "9"});
+    INFO(eval.err);
+    REQUIRE(eval.status == 0);
+    CHECK(eval.out == "mTip = 13.551156560\ntsTip = 12.748635804\n");
+    const RunResult matlab = fuzzy_tool({"eval", tipper, "service=3.5", "food=6.1"});
+    CHECK(matlab.status == 2);
+    CHECK(contains(matlab.err, "tipper.fis:5:6: Type='hybrid' is fuzzylite's extension of FIS"));
+    // Written back in the dialect and read again: the same numbers.
+    const std::string written = std::string(FUZZY_TEST_TMP_DIR) + "/tipper-fuzzylite.fis";
+    const RunResult convert = fuzzy_tool({"convert", tipper, written, "--from", "fis-fuzzylite", "--to", "fis-fuzzylite"});
+    INFO(convert.err);
+    REQUIRE(convert.status == 0);
+    const RunResult again = fuzzy_tool({"eval", written, "--format", "fis-fuzzylite", "service=3.548387097",
+                                        "food=6.129032258", "--decimals", "9"});
+    CHECK(again.out == eval.out);
+}
+
+#ifdef FUZZY_FUZZYLITE_PATH
+TEST_CASE("fis cli: fuzzylite reads our fuzzylite-dialect FIS as it reads its own export", "[fis][cli][fuzzylite]") {
+    // The six example files that need the dialect: fuzzylite's tool evaluates its own FIS
+    // export and our rewrite of it (`convert --to fis-fuzzylite`) on the .fld's inputs; the
+    // two tables must be identical to the last printed digit.
+    const std::string root = FUZZY_FLL_EXAMPLES_DIR;
+    for (const char* name : {"tsukamoto/tsukamoto", "takagi-sugeno/approximation", "mamdani/AllTerms",
+                             "mamdani/octave/investment_portfolio", "takagi-sugeno/octave/sugeno_tip_calculator",
+                             "hybrid/tipper", "hybrid/ObstacleAvoidance"}) {
+        INFO(name);
+        const std::string original = root + "/" + name + ".fis";
+        const std::string fld = root + "/" + name + ".fld";
+        const std::string stem = std::string(FUZZY_TEST_TMP_DIR) + "/oracle-" + std::filesystem::path(name).filename().string();
+        const RunResult convert = fuzzy_tool({"convert", original, stem + ".fis", "--from", "fis-fuzzylite", "--to", "fis-fuzzylite"});
+        INFO(convert.err);
+        REQUIRE(convert.status == 0);
+        std::vector<std::string> tables;
+        for (const std::string& fis : {original, stem + ".fis"}) {
+            const std::string out = stem + (fis == original ? ".theirs.fld" : ".ours.fld");
+            const RunResult run = fuzzy::test::run(
+                FUZZY_FUZZYLITE_PATH, {"-i", fis, "-if", "fis", "-of", "fld", "-d", fld, "-o", out, "-decimals", "9"});
+            INFO(run.err);
+            REQUIRE(run.status == 0);
+            tables.push_back(fuzzy::test::read_file(out));
+        }
+        CHECK(tables[0].size() > 1000);
+        CHECK(tables[0] == tables[1]);
+    }
+}
+#endif
+#endif

@@ -251,12 +251,29 @@ TEST_CASE("fis: endpoints Bisector and the sampling key's errors", "[fis][defuzz
 }
 
 #ifdef FUZZY_FLL_EXAMPLES_DIR
+namespace {
+
+/// Reading `fis` as it was read, writing it back (in the same dialect) and reading that, or
+/// going through JSON, gives the same outputs on every row of the table.
+void check_round_trips(const fuzzy::Engine& engine, const fuzzy::FisOptions& options, const Table& table) {
+    const std::string written = fuzzy::to_fis(engine, options);
+    const fuzzy::Engine again = fuzzy::load_fis_from_string(written, "written.fis", options);
+    CHECK(same_behaviour(engine, again, table));
+    CHECK(fuzzy::to_fis(again, options) == written);
+    const fuzzy::Engine via_json = fuzzy::load_engine_from_string(fuzzy::to_json(engine), "written.json");
+    CHECK(same_behaviour(engine, via_json, table));
+    const fuzzy::Engine back = fuzzy::load_fis_from_string(fuzzy::to_fis(via_json, options), "back.fis", options);
+    CHECK(same_behaviour(engine, back, table));
+}
+
+}  // namespace
+
 TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[fis][fuzzylite]") {
-    // fuzzylite wrote these files from its own engines: its Centroid samples 100 midpoints.
-    const fuzzy::FisOptions fuzzylite{100, fuzzy::Sampling::midpoints};
     const std::filesystem::path root = FUZZY_FLL_EXAMPLES_DIR;
-    std::size_t loaded = 0;
-    std::size_t differing = 0;
+    std::size_t by_matlab = 0;     // read by MATLAB's rules, match
+    std::size_t by_fuzzylite = 0;  // need fuzzylite's dialect, match in it
+    std::size_t differing = 0;     // load by MATLAB's rules as other engines
+    std::size_t chained = 0;       // fuzzylite's export lost their antecedents
     for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
         if (entry.path().extension() != ".fis") continue;
         if (entry.path().string().find("/original/") != std::string::npos) continue;
@@ -264,9 +281,11 @@ TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[
         fld.replace_extension(".fld");
         if (!std::filesystem::exists(fld)) continue;
         const std::string name = entry.path().lexically_relative(root).string();
-        // The FIS file does not carry fuzzylite's resolution; its FLL twin (which made the
-        // .fld) does.
-        fuzzy::FisOptions options = fuzzylite;
+        INFO(name);
+        // fuzzylite wrote these files from its own engines: its Centroid samples midpoints,
+        // 100 of them unless the FLL twin (which made the .fld) says otherwise; the FIS file
+        // does not carry the resolution.
+        fuzzy::FisOptions options{100, fuzzy::Sampling::midpoints};
         std::filesystem::path fll = entry.path();
         fll.replace_extension(".fll");
         if (std::filesystem::exists(fll)) {
@@ -276,58 +295,76 @@ TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[
                 if (at != std::string::npos) options.resolution = std::stoi(text.substr(at + 13 + std::string(type).size()));
             }
         }
+        fuzzy::FisOptions as_fuzzylite = options;
+        as_fuzzylite.fuzzylite_dialect = true;
+        const Table table = read_table(fld);
+        // The .fld prints 9 decimals; cubic_approximator's outputs reach 125, so its last
+        // digits carry more of fuzzylite's own rounding.
+        const double tolerance = name.find("cubic") != std::string::npos ? 1e-7 : 1e-8;
+        std::string refusal;
         try {
             const fuzzy::Engine engine = fuzzy::load_fis(entry.path(), options);
-            const Table table = read_table(fld);
             const double difference = max_difference(engine, table);
             std::cout << "fis fuzzylite " << name << ": max difference " << difference << "\n";
-            // The .fld prints 9 decimals; cubic_approximator's outputs reach 125, so its last
-            // digits carry more of fuzzylite's own rounding.
-            const double tolerance = name.find("cubic") != std::string::npos ? 1e-7 : 1e-8;
             // fuzzylite exports its 'extremely' (an S-curve) as the code .3, which Octave and we
             // read as mu^3 (w^(1/3) in a Sugeno consequent): the FIS file means another engine
             // than the FLL that made the .fld (docs/formats.md).
-            if (name.find("investment_portfolio") != std::string::npos ||
-                name.find("sugeno_tip_calculator") != std::string::npos) {
-                CHECK(difference > 1e-3);
-                ++differing;
-                // Read as fuzzylite reads its own exports, they are the FLL's engines again:
-                // the FLL tolerance (1e-5: activations below fuzzylite's 1e-6 threshold fire
-                // here, as in the FLL tables).
-                fuzzy::FisOptions as_fuzzylite = options;
-                as_fuzzylite.fuzzylite_dialect = true;
-                const double again = max_difference(fuzzy::load_fis(entry.path(), as_fuzzylite), table);
-                std::cout << "fis fuzzylite " << name << " (fuzzylite_dialect): max difference " << again << "\n";
-                CHECK(again <= 1e-5);
-                ++loaded;
+            if (name.find("investment_portfolio") == std::string::npos &&
+                name.find("sugeno_tip_calculator") == std::string::npos) {
+                CHECK(difference <= tolerance);
+                check_round_trips(engine, options, table);
+                ++by_matlab;
                 continue;
             }
-            CHECK(difference <= tolerance);
-            ++loaded;
+            CHECK(difference > 1e-3);
+            ++differing;
         } catch (const fuzzy::Error& error) {
-            std::cout << "fis fuzzylite " << name << ": refused: " << error.what() << "\n";
-            const std::string what = error.what();
-            if (what.find("'dsigmf' is max(0, min(1, s1 - s2))") != std::string::npos) {
-                // fuzzylite's own export of its SigmoidDifference: as fuzzylite reads it, the FLL's engine.
-                fuzzy::FisOptions as_fuzzylite = options;
-                as_fuzzylite.fuzzylite_dialect = true;
-                const double again = max_difference(fuzzy::load_fis(entry.path(), as_fuzzylite), read_table(fld));
-                std::cout << "fis fuzzylite " << name << " (fuzzylite_dialect): max difference " << again << "\n";
-                CHECK(again <= 5e-9);  // the FLL twin's tolerance (AllTerms: Centroid 200, 9 decimals)
-                ++loaded;
-                continue;
-            }
-            // Each refusal is one of the documented ones (docs/formats.md).
-            const bool known = what.find("a fuzzylite extension) is not supported") != std::string::npos ||
-                               what.find("is not supported yet") != std::string::npos ||
-
-                               what.find("'dsigmf' is max(0, min(1, s1 - s2))") != std::string::npos ||
-                               what.find("a rule needs at least one nonzero antecedent index") != std::string::npos;
-            CHECK(known);
+            refusal = error.what();
+            std::cout << "fis fuzzylite " << name << ": refused by MATLAB's rules: " << refusal << "\n";
         }
+        // Each refusal by MATLAB's rules is one of the documented ones (docs/formats.md).
+        const bool extension = refusal.find("is fuzzylite's extension of FIS; read the file in fuzzylite's dialect") !=
+                               std::string::npos;
+        const bool lossy = refusal.find("a rule needs at least one nonzero antecedent index") != std::string::npos;
+        CHECK((refusal.empty() || extension || lossy || refusal.find("'dsigmf' is max(0, min(1, s1 - s2))") != std::string::npos));
+        if (lossy) {
+            // No reading brings back what the export dropped; the dialect says where to look.
+            CHECK_THROWS_WITH(fuzzy::load_fis(entry.path(), as_fuzzylite),
+                              Catch::Matchers::Contains("fuzzylite's FIS export writes rules on chained outputs so, without "
+                                                        "their antecedents: read its FLL or FCL twin instead"));
+            ++chained;
+            continue;
+        }
+        // Read as fuzzylite reads its own exports, they are the FLL's engines again.
+        const fuzzy::Engine engine = fuzzy::load_fis(entry.path(), as_fuzzylite);
+        // Tolerances as the FLL twins': 1e-5 where activations below fuzzylite's 1e-6 firing
+        // threshold fire here (investment_portfolio, sugeno_tip_calculator), AllTerms' 5e-9
+        // (Centroid 200, 9 decimals), the .fld's 9 decimals otherwise.
+        const double dialect_tolerance = name.find("investment_portfolio") != std::string::npos ||
+                                                 name.find("sugeno_tip_calculator") != std::string::npos
+                                             ? 1e-5
+                                         : name.find("AllTerms") != std::string::npos ? 5e-9
+                                                                                       : tolerance;
+        Table compared = table;
+        if (name.find("approximation") != std::string::npos) {
+            // Its FLL's outputFx locks the previous value, which FIS cannot say: at x = 10 no
+            // rule fires and the FIS reading (fuzzylite's too) gives NaN where the .fld has the
+            // previous 0.04. Every other row matches.
+            REQUIRE(compared.rows.back()[0] == 10.0);
+            CHECK(std::isnan(engine.evaluate(std::vector<double>{10.0})[0]));
+            CHECK(compared.rows.back()[1] == Approx(0.04).margin(1e-12));
+            compared.rows.pop_back();
+        }
+        const double difference = max_difference(engine, compared);
+        std::cout << "fis fuzzylite " << name << " (fuzzylite_dialect): max difference " << difference << "\n";
+        CHECK(difference <= dialect_tolerance);
+        check_round_trips(engine, as_fuzzylite, table);
+        ++by_fuzzylite;
     }
-    CHECK(loaded == 11);
+    CHECK(by_matlab == 8);
     CHECK(differing == 2);
+    CHECK(by_fuzzylite == 7);  // the two above, AllTerms, hybrid/tipper, hybrid/ObstacleAvoidance, tsukamoto, approximation
+    CHECK(chained == 3);
 }
 #endif
 
@@ -398,7 +435,7 @@ TEST_CASE("fis: malformed files name the line and column", "[fis][errors]") {
         {variant("Range=[0 1]", "Range=[0 1"), "t.fis:15:11: expected ']' to close the list of numbers"},
         {variant("'trimf',[0 0 1]", "'blobmf',[0 0 1]"), "t.fis:17:10: unknown MF type 'blobmf' (expected trimf"},
         {variant("'trimf',[0 0 1]", "'trimf',[0 1]"), "t.fis:17:18: 'trimf' expects 3 parameters [a b c], got 2"},
-        {variant("'trimf',[0 0 1]", "'function',[0 1]"), "t.fis:17:10: MF type 'function' (fuzzylite's Function) is not supported yet"},
+        {variant("'trimf',[0 0 1]", "'function',[0 1]"), "t.fis:17:10: the 'function' MF is fuzzylite's extension of FIS; read the file in fuzzylite's dialect"},
         {variant("'trimf',[0 0 1]", "'dsigmf',[1 0 2 1]"), "t.fis:17:19: 'dsigmf' is max(0, min(1, s1 - s2)) in MATLAB and Octave"},
         {variant("MF2='hi'", "MF3='hi'"), "t.fis:18:1: expected MF2, got MF3"},
         {variant("1, 1 (1) : 1", "3, 1 (1) : 1"), "t.fis:27:1: 'x' has 2 MFs, so index 3 refers to no MF"},
@@ -464,7 +501,7 @@ TEST_CASE("fis: the writer refuses what FIS cannot express", "[fis][writer]") {
     refused(head + R"("defuzzifier": {"type": "Centroid", "resolution": 101, "sampling": "endpoints"},
       "terms": [{"name": "t", "type": "Discrete", "parameters": [0, 0, 1, 1]}]}],
       "rule_blocks": [{"rules": ["if x is a then y is t"]}]})",
-            "cannot write as FIS: term 'y.t' of type Discrete (FIS has no such MF)");
+            "cannot write as FIS: term 'y.t' of type Discrete (FIS has no such MF; fuzzylite's dialect has 'discretemf')");
     refused(head + R"("defuzzifier": {"type": "Centroid", "resolution": 101, "sampling": "endpoints"},
       "terms": [{"name": "t", "type": "Triangle", "parameters": [0, 0.5, 1]}]}],
       "rule_blocks": [{"rules": ["if x is extremely a then y is t"]}]})",

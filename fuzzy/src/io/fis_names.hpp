@@ -15,37 +15,36 @@ namespace fuzzy::detail {
 /// A FIS membership function type and the term it becomes.
 struct FisMf {
     std::string_view fis;
-    std::string_view ours;  ///< empty: known, but we have no such term
+    std::string_view ours;
     std::size_t parameters;
     std::string_view meaning;
-    std::string_view note;
 };
 
 inline constexpr std::array<FisMf, 23> kFisMfs = {{
-    {"trimf", "Triangle", 3, "a b c", ""},
-    {"trapmf", "Trapezoid", 4, "a b c d", ""},
-    {"gaussmf", "Gaussian", 2, "sigma c", ""},
-    {"gauss2mf", "GaussianProduct", 4, "sigma1 c1 sigma2 c2", ""},
-    {"gbellmf", "Bell", 3, "a b c", ""},
-    {"sigmf", "Sigmoid", 2, "a c", ""},
-    {"dsigmf", "SigmoidDifference", 4, "a1 c1 a2 c2", ""},
-    {"psigmf", "SigmoidProduct", 4, "a1 c1 a2 c2", ""},
-    {"pimf", "PiShape", 4, "a b c d", ""},
-    {"smf", "SShape", 2, "a b", ""},
-    {"zmf", "ZShape", 2, "a b", ""},
-    {"linsmf", "Ramp", 2, "a b", ""},
-    {"linzmf", "Ramp", 2, "a b", ""},
-    {"constant", "Constant", 1, "c", ""},
-    {"linear", "Linear", 0, "", ""},
+    {"trimf", "Triangle", 3, "a b c"},
+    {"trapmf", "Trapezoid", 4, "a b c d"},
+    {"gaussmf", "Gaussian", 2, "sigma c"},
+    {"gauss2mf", "GaussianProduct", 4, "sigma1 c1 sigma2 c2"},
+    {"gbellmf", "Bell", 3, "a b c"},
+    {"sigmf", "Sigmoid", 2, "a c"},
+    {"dsigmf", "SigmoidDifference", 4, "a1 c1 a2 c2"},
+    {"psigmf", "SigmoidProduct", 4, "a1 c1 a2 c2"},
+    {"pimf", "PiShape", 4, "a b c d"},
+    {"smf", "SShape", 2, "a b"},
+    {"zmf", "ZShape", 2, "a b"},
+    {"linsmf", "Ramp", 2, "a b"},
+    {"linzmf", "Ramp", 2, "a b"},
+    {"constant", "Constant", 1, "c"},
+    {"linear", "Linear", 0, ""},
     // fuzzylite's extensions of the format.
-    {"rampmf", "Ramp", 2, "start end", ""},
-    {"rectmf", "Rectangle", 2, "start end", ""},
-    {"discretemf", "Discrete", 0, "x1 y1 x2 y2 ...", ""},
-    {"spikemf", "Spike", 2, "center width", ""},
-    {"cosinemf", "Cosine", 2, "center width", ""},
-    {"concavemf", "Concave", 2, "inflection end", ""},
-    {"binarymf", "Binary", 2, "start direction", ""},
-    {"function", "", 0, "a formula", "fuzzylite's Function"},
+    {"rampmf", "Ramp", 2, "start end"},
+    {"rectmf", "Rectangle", 2, "start end"},
+    {"discretemf", "Discrete", 0, "x1 y1 x2 y2 ..."},
+    {"spikemf", "Spike", 2, "center width"},
+    {"cosinemf", "Cosine", 2, "center width"},
+    {"concavemf", "Concave", 2, "inflection end"},
+    {"binarymf", "Binary", 2, "start direction"},
+    {"function", "Function", 0, "a formula"},
 }};
 
 inline std::optional<FisMf> fis_mf(std::string_view name) {
@@ -97,6 +96,18 @@ inline FisTerm ours_to_fis(std::string_view ours, const std::vector<double>& p) 
     if (ours == "Constant") return {"constant", p};
     if (ours == "Linear") return {"linear", p};
     return {};
+}
+
+/// The same in fuzzylite's dialect, which has MF types of its own (its FisExporter's names).
+inline FisTerm ours_to_fuzzylite_fis(std::string_view ours, const std::vector<double>& p) {
+    if (ours == "Ramp") return {"rampmf", p};
+    if (ours == "Rectangle") return {"rectmf", p};
+    if (ours == "Discrete") return {"discretemf", p};
+    if (ours == "Spike") return {"spikemf", p};
+    if (ours == "Cosine") return {"cosinemf", p};
+    if (ours == "Concave") return {"concavemf", p};
+    if (ours == "Binary") return {"binarymf", p};
+    return ours_to_fis(ours, p);
 }
 
 struct FisNorm {

@@ -52,6 +52,7 @@ struct RawMf {
     std::string type;
     Located type_at;
     std::vector<double> parameters;
+    std::string formula;  ///< fuzzylite's 'function' MF: the text between its brackets
     Located parameters_at;
 };
 
@@ -350,8 +351,10 @@ private:
         // Before the parameters, which for fuzzylite's 'function' are no numbers.
         const std::optional<detail::FisMf> known = detail::fis_mf(mf.type);
         if (!known) fail(mf.type_at, "unknown MF type '" + mf.type + "' (expected " + detail::fis_mf_list() + ")");
-        if (known->ours.empty()) {
-            fail(mf.type_at, "MF type '" + mf.type + "' (" + std::string(known->note) + ") is not supported yet");
+        const bool function = known->ours == "Function";
+        if (function && !options_.fuzzylite_dialect) {
+            fail(mf.type_at, "the 'function' MF is fuzzylite's extension of FIS; read the file in fuzzylite's dialect "
+                             "(FisOptions::fuzzylite_dialect, fuzzy --format fis-fuzzylite)");
         }
         i += used;
         while (i < value.size() && is_space(value[i])) ++i;
@@ -359,7 +362,20 @@ private:
         ++i;
         while (i < value.size() && is_space(value[i])) ++i;
         mf.parameters_at = {value_at.line, value_at.column + i};
-        mf.parameters = numbers(value.substr(i), mf.parameters_at);
+        if (function) {
+            // "[sin(x)/x]": the formula is all between the first '[' and the last ']'.
+            const std::string_view rest = value.substr(i);
+            if (rest.empty() || rest.front() != '[') fail(mf.parameters_at, "expected '[' to start the function's formula");
+            const std::size_t close = rest.rfind(']');
+            if (close == std::string_view::npos) {
+                fail(value_at.line, value_at.column + value.size(), "expected ']' to close the function's formula");
+            }
+            if (close + 1 != rest.size()) fail(value_at.line, value_at.column + i + close + 1, "expected nothing after ']'");
+            mf.parameters_at.column += 1;
+            mf.formula = std::string(rest.substr(1, close - 1));
+        } else {
+            mf.parameters = numbers(value.substr(i), mf.parameters_at);
+        }
         variable.mfs.push_back(std::move(mf));
     }
 
@@ -432,15 +448,57 @@ private:
         return count(setting.value, setting.where);
     }
 
+    /// How an output is defuzzified. MATLAB's FIS says it once for all outputs (Type); in
+    /// fuzzylite's dialect a 'hybrid' file mixes Mamdani and Sugeno outputs, and a weighted
+    /// output whose MFs are no Sugeno consequents is Tsukamoto (fuzzylite's
+    /// WeightedAverage Automatic).
+    enum class OutputKind { integrating, takagi_sugeno, tsukamoto };
+
+    /// The variable names the engine's identifiers: inputs then outputs, each in file order.
+    struct Names {
+        std::vector<std::string> inputs, outputs;
+    };
+
+    /// A Sugeno consequent: constant, linear, or a function formula that does not use x.
+    static bool is_sugeno_mf(const RawMf& mf, const Names& names) {
+        if (mf.type != "function") return mf.type == "constant" || mf.type == "linear";
+        TermContext context;
+        context.input_names = names.inputs;
+        context.output_names = names.outputs;
+        context.formula = mf.formula;
+        try {
+            return make_term("Function", {}, 1.0, context)->is_sugeno();
+        } catch (const Error&) {
+            return true;  // make_function() reports the formula's error where it is
+        }
+    }
+
+    OutputKind output_kind(const RawVariable& raw, const std::string& type, const Names& names) const {
+        if (!options_.fuzzylite_dialect) return type == "sugeno" ? OutputKind::takagi_sugeno : OutputKind::integrating;
+        if (type == "mamdani") return OutputKind::integrating;
+        const bool sugeno_mfs =
+            std::any_of(raw.mfs.begin(), raw.mfs.end(), [&](const RawMf& mf) { return is_sugeno_mf(mf, names); });
+        if (type == "hybrid") return sugeno_mfs ? OutputKind::takagi_sugeno : OutputKind::integrating;
+        return sugeno_mfs || raw.mfs.empty() ? OutputKind::takagi_sugeno : OutputKind::tsukamoto;
+    }
+
     EngineDefinition build() {
         if (system_line_ == 0) fail(1, 1, "expected a [System] section (is this a FIS file?)");
         const Setting& type_setting = required("Type");
         const std::string type = type_setting.value;
-        if (type == "hybrid" || type == "tsukamoto") {
-            fail(type_setting.where, "Type='" + type + "' (a fuzzylite extension) is not supported; expected 'mamdani' or 'sugeno'");
+        const bool extension = type == "hybrid" || type == "tsukamoto";
+        if (extension && !options_.fuzzylite_dialect) {
+            fail(type_setting.where, "Type='" + type + "' is fuzzylite's extension of FIS; read the file in fuzzylite's dialect "
+                                     "(FisOptions::fuzzylite_dialect, fuzzy --format fis-fuzzylite)");
         }
-        if (type != "mamdani" && type != "sugeno") fail(type_setting.where, "expected Type='mamdani' or Type='sugeno', got '" + type + "'");
-        const bool sugeno = type == "sugeno";
+        if (!extension && type != "mamdani" && type != "sugeno") {
+            fail(type_setting.where, std::string("expected Type='mamdani' or Type='sugeno'") +
+                                         (options_.fuzzylite_dialect ? " (or fuzzylite's 'tsukamoto' or 'hybrid')" : "") +
+                                         ", got '" + type + "'");
+        }
+        // DefuzzMethod names a weighted method in Sugeno and Tsukamoto files, an integrating
+        // one in Mamdani and hybrid files (whose Sugeno outputs fuzzylite's exporter cannot name).
+        const bool weighted_type = type == "sugeno" || type == "tsukamoto";
         const std::size_t input_count = required_count("NumInputs");
         const std::size_t output_count = required_count("NumOutputs");
         const std::size_t rule_count = required_count("NumRules");
@@ -470,8 +528,8 @@ private:
         block.disjunction = snorm("OrMethod", "max");
         block.implication = tnorm("ImpMethod", "min");
         const SNorm aggregation = snorm("AggMethod", "max");
-        std::shared_ptr<const Defuzzifier> defuzzifier = make_defuzzifier_for(sugeno);
-        if (sugeno && options_.octave_sugeno_aggregation) {
+        std::shared_ptr<const Defuzzifier> defuzzifier = make_defuzzifier_for(weighted_type);
+        if (type == "sugeno" && options_.octave_sugeno_aggregation) {
             if (defuzzifier->type_name() == "WeightedSum") {
                 defuzzifier = std::make_shared<WeightedSum>(WeightedMode::takagi_sugeno, aggregation);
             } else {
@@ -479,22 +537,37 @@ private:
             }
         }
 
+        // Every name first: a function MF may name any variable.
         std::set<std::string> taken;
-        for (const RawVariable& raw : inputs_) {
+        Names names;
+        for (const RawVariable& raw : inputs_) names.inputs.push_back(variable_name(raw, taken));
+        for (const RawVariable& raw : outputs_) names.outputs.push_back(variable_name(raw, taken));
+        for (std::size_t i = 0; i < inputs_.size(); ++i) {
             InputVariable input;
-            fill(raw, input, taken, sugeno, input_count);
+            fill(inputs_[i], input, names.inputs[i], OutputKind::integrating, names);
             definition.inputs.push_back(std::move(input));
         }
-        for (const RawVariable& raw : outputs_) {
+        for (std::size_t o = 0; o < outputs_.size(); ++o) {
+            const RawVariable& raw = outputs_[o];
+            const OutputKind kind = output_kind(raw, type, names);
             OutputVariable output;
-            fill(raw, output, taken, sugeno, input_count);
+            fill(raw, output, names.outputs[o], kind, names);
             output.default_value = raw.default_value;
             output.aggregation = aggregation;
-            output.defuzzifier = defuzzifier;
+            const bool sum = defuzzifier->type_name() == "WeightedSum";
+            if (kind == OutputKind::tsukamoto) {
+                output.defuzzifier = sum ? std::shared_ptr<const Defuzzifier>(std::make_shared<WeightedSum>(WeightedMode::tsukamoto))
+                                         : std::make_shared<WeightedAverage>(WeightedMode::tsukamoto);
+            } else if (kind == OutputKind::takagi_sugeno && !weighted_type) {
+                // A hybrid file's Sugeno output: fuzzylite's default for Takagi-Sugeno.
+                output.defuzzifier = std::make_shared<WeightedAverage>(WeightedMode::takagi_sugeno);
+            } else {
+                output.defuzzifier = defuzzifier;
+            }
             definition.outputs.push_back(std::move(output));
         }
         for (const RawRule& raw : rules_) {
-            block.rules.push_back(rule_text(raw, definition, sugeno));
+            block.rules.push_back(rule_text(raw, definition, weighted_type));
             block.rule_locations.push_back("line " + std::to_string(raw.where.line));
         }
         definition.rule_blocks.push_back(std::move(block));
@@ -512,10 +585,10 @@ private:
         }
         const bool weighted = ours->starts_with("Weighted");
         if (sugeno && !weighted) {
-            fail(setting.where, "Type='sugeno' needs DefuzzMethod='wtaver' or 'wtsum', got '" + setting.value + "'");
+            fail(setting.where, "Type='" + required("Type").value + "' needs DefuzzMethod='wtaver' or 'wtsum', got '" + setting.value + "'");
         }
         if (!sugeno && weighted) {
-            fail(setting.where, "Type='mamdani' needs an integrating DefuzzMethod (centroid, bisector, mom, lom, som), got '" +
+            fail(setting.where, "Type='" + required("Type").value + "' needs an integrating DefuzzMethod (centroid, bisector, mom, lom, som), got '" +
                                     setting.value + "'");
         }
         try {
@@ -572,21 +645,27 @@ private:
         return name;
     }
 
+    std::string variable_name(const RawVariable& raw, std::set<std::string>& taken) const {
+        if (!raw.name) fail(raw.header, what(raw) + " has no Name=");
+        return unique(identifier(*raw.name), taken);
+    }
+
+    static std::string what(const RawVariable& raw) {
+        return std::string(raw.output ? "[Output" : "[Input") + std::to_string(raw.index) + "]";
+    }
+
     template <class Variable>
-    void fill(const RawVariable& raw, Variable& variable, std::set<std::string>& taken, bool sugeno,
-              std::size_t input_count) const {
-        const std::string what = std::string(raw.output ? "[Output" : "[Input") + std::to_string(raw.index) + "]";
-        if (!raw.name) fail(raw.header, what + " has no Name=");
-        if (!raw.range) fail(raw.header, what + " has no Range=[min max]");
-        if (!raw.mf_count) fail(raw.header, what + " has no NumMFs=");
+    void fill(const RawVariable& raw, Variable& variable, const std::string& name, OutputKind kind, const Names& names) const {
+        if (!raw.range) fail(raw.header, what(raw) + " has no Range=[min max]");
+        if (!raw.mf_count) fail(raw.header, what(raw) + " has no NumMFs=");
         if (*raw.mf_count != raw.mfs.size()) {
-            fail(raw.mf_count_at, "NumMFs=" + std::to_string(*raw.mf_count) + " but " + what + " has " +
+            fail(raw.mf_count_at, "NumMFs=" + std::to_string(*raw.mf_count) + " but " + what(raw) + " has " +
                                       std::to_string(raw.mfs.size()) + " MF lines");
         }
         if (!(raw.range->min < raw.range->max) || !std::isfinite(raw.range->min) || !std::isfinite(raw.range->max)) {
             fail(raw.range_at, "expected Range=[min max] with finite min < max");
         }
-        variable.name = unique(identifier(*raw.name), taken);
+        variable.name = name;
         if (variable.name != *raw.name) variable.description = "FIS name '" + *raw.name + "'";
         variable.range = *raw.range;
         variable.lock_range = raw.lock_range;
@@ -594,24 +673,26 @@ private:
         for (const RawMf& mf : raw.mfs) {
             NamedTerm term;
             term.name = unique(identifier(mf.name), term_names);
-            term.shape = make_mf(mf, raw.output, sugeno, input_count);
+            term.shape = make_mf(mf, raw.output, kind, names);
             variable.terms.push_back(std::move(term));
         }
     }
 
-    std::shared_ptr<const Term> make_mf(const RawMf& mf, bool output, bool sugeno, std::size_t input_count) const {
+    std::shared_ptr<const Term> make_mf(const RawMf& mf, bool output, OutputKind kind, const Names& names) const {
         const std::optional<detail::FisMf> known = detail::fis_mf(mf.type);
         if (!known) fail(mf.type_at, "unknown MF type '" + mf.type + "' (expected " + detail::fis_mf_list() + ")");
-        if (known->ours.empty()) {
-            fail(mf.type_at, "MF type '" + mf.type + "' (" + std::string(known->note) + ") is not supported yet");
-        }
+        const std::size_t input_count = names.inputs.size();
         const bool sugeno_term = known->ours == "Constant" || known->ours == "Linear";
-        if (sugeno_term && !(output && sugeno)) {
+        const bool sugeno_output = output && kind == OutputKind::takagi_sugeno;
+        if (sugeno_term && !sugeno_output) {
             fail(mf.type_at, "'" + mf.type + "' MFs are Sugeno consequents: they belong to outputs of Type='sugeno' only");
         }
-        if (!sugeno_term && output && sugeno) {
-            fail(mf.type_at, "outputs of Type='sugeno' need 'constant' or 'linear' MFs, got '" + mf.type + "'");
+        if (!sugeno_term && known->ours != "Function" && sugeno_output) {
+            fail(mf.type_at, std::string("outputs of Type='sugeno' need 'constant' or 'linear' MFs") +
+                                 (options_.fuzzylite_dialect ? " (or fuzzylite's 'function'), or all monotonic ones (Tsukamoto)" : "") +
+                                 ", got '" + mf.type + "'");
         }
+        if (known->ours == "Function") return make_function(mf, output, kind, names);
         std::vector<double> values = mf.parameters;
         if (known->ours == "Linear") {
             if (values.size() != input_count + 1) {
@@ -635,11 +716,44 @@ private:
             }
         }
         values = detail::fis_to_ours(mf.type, values);
+        std::shared_ptr<const Term> term;
         try {
-            return make_term(known->ours, values, 1.0, input_count);
+            term = make_term(known->ours, values, 1.0, input_count);
         } catch (const Error& error) {
             fail(mf.parameters_at, "'" + mf.type + "' as " + std::string(known->ours) + ": " + error.detail());
         }
+        if (output && kind == OutputKind::tsukamoto && !term->is_monotonic()) not_monotonic(mf);
+        return term;
+    }
+
+    [[noreturn]] void not_monotonic(const RawMf& mf) const {
+        fail(mf.type_at, "in fuzzylite's reading, a weighted output whose MFs are no Sugeno consequents is Tsukamoto, "
+                         "which needs monotonic MFs (rampmf, linsmf, linzmf, sigmf, smf, zmf, concavemf), got '" +
+                             mf.type + "'");
+    }
+
+    /// fuzzylite's 'function' MF: a formula of x (a membership function) or, in a Sugeno
+    /// output, of the variables (a consequent; it may read outputs, as in fuzzylite).
+    std::shared_ptr<const Term> make_function(const RawMf& mf, bool output, OutputKind kind, const Names& names) const {
+        TermContext context;
+        context.input_names = names.inputs;
+        context.output_names = names.outputs;
+        context.formula = mf.formula;
+        std::shared_ptr<const Term> term;
+        try {
+            term = make_term("Function", {}, 1.0, context);
+        } catch (const Error& error) {
+            // The detail's "column N" counts from the formula's first character.
+            fail(mf.parameters_at, "in the function's formula: " + error.detail());
+        }
+        if (output && kind == OutputKind::tsukamoto) not_monotonic(mf);
+        const bool sugeno_output = output && kind == OutputKind::takagi_sugeno;
+        if (term->is_sugeno() != sugeno_output) {
+            fail(mf.parameters_at, term->is_sugeno()
+                                       ? "a formula without x is a Sugeno consequent, which only a Sugeno output can have"
+                                       : "a formula of x is a membership function, which a Sugeno output cannot have");
+        }
+        return term;
     }
 
     /// The rule in our rule language, checked against the FIS indices.
@@ -664,7 +778,14 @@ private:
             text += " " + input.name + " is " + term;
             any = true;
         }
-        if (!any) fail(raw.where, "a rule needs at least one nonzero antecedent index (0 means 'any term')");
+        if (!any) {
+            // fuzzylite's exporter writes a rule whose antecedent tests outputs (a chained
+            // engine) this way: the antecedent is lost, and no reading can bring it back.
+            fail(raw.where, std::string("a rule needs at least one nonzero antecedent index (0 means 'any term')") +
+                                (options_.fuzzylite_dialect ? "; fuzzylite's FIS export writes rules on chained outputs so, "
+                                                              "without their antecedents: read its FLL or FCL twin instead"
+                                                            : ""));
+        }
         text += " then";
         any = false;
         for (std::size_t o = 0; o < raw.consequents.size(); ++o) {
@@ -692,6 +813,11 @@ private:
         const bool negated = code < 0.0;
         const double magnitude = std::fabs(code);
         const double whole = std::trunc(magnitude);
+        // fuzzylite writes "x is any" as the index 0.99 (FisExporter), MATLAB has no such code.
+        if (options_.fuzzylite_dialect && whole == 0.0 && std::round(100.0 * magnitude) == 99.0) {
+            if (consequent) fail(where, "'any' (the code 0.99) can only be an antecedent");
+            return negated ? "not any" : "any";
+        }
         // Checked before the cast: converting NaN or a value beyond size_t is undefined.
         if (!(whole >= 1.0 && whole <= 1e9)) fail(where, "expected a term index from 1 (or 0 for none), got " + format(code));
         const auto index = static_cast<std::size_t>(whole);
@@ -707,7 +833,8 @@ private:
                 prefix = fuzzylite_hedge(hedge);
                 if (prefix.empty()) {
                     fail(where, "fuzzylite's FIS reading has no hedge for ." + hedge_digits(hedge) +
-                                    "; it knows .05 (somewhat), .20 (very), .30 (extremely) and .40 (very very)");
+                                    "; it knows .01 (seldom), .05 (somewhat), .20 (very), .30 (extremely), .40 (very very) "
+                                    "and 0.99 (any)");
                 }
             }
             if (negated) prefix = "not " + prefix;
@@ -737,6 +864,7 @@ private:
 
     /// fuzzylite's hedge names for an index's fraction (FisImporter); empty if none.
     static std::string fuzzylite_hedge(double hedge) {
+        if (hedge == 0.1) return "seldom ";
         if (hedge == 0.5) return "somewhat ";
         if (hedge == 2.0) return "very ";
         if (hedge == 3.0) return "extremely ";

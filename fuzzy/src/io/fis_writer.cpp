@@ -13,8 +13,10 @@
 #include "fuzzy/defuzzifier.hpp"
 #include "fuzzy/error.hpp"
 #include "fuzzy/io/fis_reader.hpp"
+#include "fuzzy/io/fll_reader.hpp"
 #include "fuzzy/rule.hpp"
 #include "fuzzy/term.hpp"
+#include "fuzzy/term/function.hpp"
 #include "fuzzy/variable.hpp"
 #include "io/fis_names.hpp"
 
@@ -40,22 +42,25 @@ std::string format_numbers(std::span<const double> values) {
 
 class Writer {
 public:
-    explicit Writer(const Engine& engine) : engine_(engine), source_(engine.source()) {}
+    Writer(const Engine& engine, const FisOptions& reading)
+        : engine_(engine), source_(engine.source()), reading_(reading), fuzzylite_(reading.fuzzylite_dialect) {}
 
     std::string write() {
         const std::vector<OutputVariable>& outputs = engine_.outputs();
         if (outputs.empty()) refuse("an engine without outputs");
-        const OutputVariable& first = outputs.front();
-        const bool sugeno = first.defuzzifier->is_weighted();
+        const std::string type = system_type();
+        const bool sugeno = type == "sugeno" || type == "tsukamoto";
+        // The outputs DefuzzMethod and AggMethod speak for: all, but in a hybrid file the
+        // integrating ones only (its Sugeno outputs are WeightedAverage by the reader's rule).
+        std::vector<const OutputVariable*> named;
         for (const OutputVariable& output : outputs) {
-            if (const auto* weighted = dynamic_cast<const WeightedDefuzzifier*>(output.defuzzifier.get());
-                weighted != nullptr && weighted->mode() == WeightedMode::tsukamoto) {
-                refuse("Tsukamoto output '" + output.name + "': MATLAB's FIS has no Tsukamoto inference");
-            }
-            if (output.defuzzifier->is_weighted() != sugeno) {
-                refuse("Mamdani and Sugeno outputs in one engine ('" + first.name + "' and '" + output.name +
-                       "'): a FIS has one Type");
-            }
+            if (type != "hybrid" || !output.defuzzifier->is_weighted()) named.push_back(&output);
+        }
+        const OutputVariable& first = *named.front();
+        const int resolution = reading_.resolution;
+        const Sampling sampling = reading_.sampling;
+        for (const OutputVariable* each : named) {
+            const OutputVariable& output = *each;
             if (output.defuzzifier->type_name() != first.defuzzifier->type_name()) {
                 refuse("outputs with different defuzzifiers ('" + first.name + "' " +
                        std::string(first.defuzzifier->type_name()) + ", '" + output.name + "' " +
@@ -65,14 +70,34 @@ public:
                 refuse("outputs with different aggregations ('" + first.name + "' and '" + output.name +
                        "'): a FIS has one AggMethod");
             }
-            if (!sugeno && (output.defuzzifier->resolution() != kMatlabDefaultResolution ||
-                            output.defuzzifier->sampling() != Sampling::endpoints)) {
-                refuse("output '" + output.name + "' with " + describe(*output.defuzzifier) +
-                       ": FIS cannot record a resolution, and MATLAB and Octave sample 101 endpoints; use "
-                       "{\"type\": \"" + std::string(output.defuzzifier->type_name()) +
-                       "\", \"resolution\": 101, \"sampling\": \"endpoints\"} to convert with that meaning");
+            if (!output.defuzzifier->is_weighted() &&
+                (output.defuzzifier->resolution() != resolution || output.defuzzifier->sampling() != sampling)) {
+                const std::string samples = std::to_string(resolution) + (sampling == Sampling::endpoints ? " endpoints" : " midpoints");
+                const std::string who = resolution == kMatlabDefaultResolution && sampling == Sampling::endpoints
+                                            ? "MATLAB and Octave sample 101 endpoints"
+                                        : resolution == kFuzzyliteDefaultResolution && sampling == Sampling::midpoints
+                                            ? "fuzzylite samples 100 midpoints"
+                                            : "the reader is to sample " + samples;
+                refuse("output '" + output.name + "' with " + describe(*output.defuzzifier) + ": FIS cannot record a resolution, and " +
+                       who + "; use {\"type\": \"" + std::string(output.defuzzifier->type_name()) + "\", \"resolution\": " +
+                       std::to_string(resolution) + ", \"sampling\": \"" +
+                       (sampling == Sampling::endpoints ? "endpoints" : "midpoints") + "\"} to convert with that meaning");
+            }
+        }
+        for (const OutputVariable& output : outputs) {
+            const auto* weighted = dynamic_cast<const WeightedDefuzzifier*>(output.defuzzifier.get());
+            if (weighted != nullptr && fuzzylite_ && weighted->merge()) {
+                refuse("output '" + output.name + "' merges equal Sugeno values (Octave's reading of AggMethod), which "
+                       "fuzzylite does not do");
+            }
+            if (type == "hybrid" && weighted != nullptr &&
+                (weighted->type_name() != "WeightedAverage" || weighted->mode() == WeightedMode::tsukamoto)) {
+                refuse("output '" + output.name + "' (" + std::string(weighted->type_name()) +
+                       (weighted->mode() == WeightedMode::tsukamoto ? " Tsukamoto" : "") +
+                       ") beside integrating outputs: a hybrid FIS file's weighted outputs are Takagi-Sugeno WeightedAverage");
             }
             if (output.lock_range) refuse("lock_range on output '" + output.name + "' (FIS has no such setting)");
+            if (output.lock_previous) refuse("lock_previous on output '" + output.name + "' (FIS has no such setting)");
             if (!std::isnan(output.default_value)) {
                 refuse("a default value on output '" + output.name + "' (FIS outputs are NaN when no rule fires)");
             }
@@ -91,13 +116,18 @@ public:
             }
         }
 
-        if (engine_.consequent_hedging() == ConsequentHedging::cumulative) {
+        // fuzzylite's reading hedges cumulatively, Octave's independently.
+        const ConsequentHedging reading = fuzzylite_ ? ConsequentHedging::cumulative : ConsequentHedging::independent;
+        if (engine_.consequent_hedging() != reading) {
             for (const RuleBlock& each : blocks) {
                 for (const Rule& rule : each.rules) {
-                    if (consequent_hedging_matters(rule)) {
-                        refuse("rule '" + rule.text + "': cumulative consequent hedging (fuzzylite's) passes its hedged "
-                               "consequent's degree on to the next consequent, and Octave hedges each on its own");
+                    if (!consequent_hedging_matters(rule)) continue;
+                    if (fuzzylite_) {
+                        refuse("rule '" + rule.text + "': independent consequent hedging, and fuzzylite passes a hedged "
+                               "consequent's degree on to the next consequent");
                     }
+                    refuse("rule '" + rule.text + "': cumulative consequent hedging (fuzzylite's) passes its hedged "
+                           "consequent's degree on to the next consequent, and Octave hedges each on its own");
                 }
             }
         }
@@ -106,7 +136,7 @@ public:
         std::string out;
         out += "[System]\n";
         out += "Name='" + engine_.name() + "'\n";
-        out += std::string("Type='") + (sugeno ? "sugeno" : "mamdani") + "'\n";
+        out += "Type='" + type + "'\n";
         out += "Version=2.0\n";
         out += "NumInputs=" + std::to_string(engine_.inputs().size()) + "\n";
         out += "NumOutputs=" + std::to_string(outputs.size()) + "\n";
@@ -137,6 +167,36 @@ public:
     }
 
 private:
+    /// The file's Type, from its outputs' kinds; refuses what the dialect has no Type for.
+    std::string system_type() const {
+        const std::vector<OutputVariable>& outputs = engine_.outputs();
+        const OutputVariable* weighted = nullptr;
+        const OutputVariable* integrating = nullptr;
+        const OutputVariable* tsukamoto = nullptr;
+        for (const OutputVariable& output : outputs) {
+            const auto* each = dynamic_cast<const WeightedDefuzzifier*>(output.defuzzifier.get());
+            if (each == nullptr) {
+                if (integrating == nullptr) integrating = &output;
+                continue;
+            }
+            if (weighted == nullptr) weighted = &output;
+            if (each->mode() == WeightedMode::tsukamoto && tsukamoto == nullptr) tsukamoto = &output;
+        }
+        if (!fuzzylite_) {
+            if (tsukamoto != nullptr) {
+                refuse("Tsukamoto output '" + tsukamoto->name + "': MATLAB's FIS has no Tsukamoto inference "
+                       "(fuzzylite's dialect has)");
+            }
+            if (weighted != nullptr && integrating != nullptr) {
+                refuse("Mamdani and Sugeno outputs in one engine ('" + integrating->name + "' and '" + weighted->name +
+                       "'): a FIS has one Type (fuzzylite's dialect has 'hybrid')");
+            }
+        }
+        if (weighted == nullptr) return "mamdani";
+        if (integrating != nullptr) return "hybrid";
+        return tsukamoto != nullptr && fuzzylite_ ? "tsukamoto" : "sugeno";
+    }
+
     [[noreturn]] void refuse(const std::string& what) const {
         throw Error(source_, "", "cannot write as FIS: " + what);
     }
@@ -165,13 +225,22 @@ private:
                 refuse("term '" + name + "." + term.name + "' with height " + format_number(shape.height()) +
                        " (FIS MFs have no height)");
             }
-            const detail::FisTerm fis = detail::ours_to_fis(shape.type_name(), shape.parameters());
-            if (fis.type.empty()) {
-                refuse("term '" + name + "." + term.name + "' of type " + std::string(shape.type_name()) +
-                       " (FIS has no such MF)");
+            out += "MF" + std::to_string(++index) + "='" + term.name + "':'";
+            if (const auto* function = dynamic_cast<const FunctionTerm*>(&shape); function != nullptr && fuzzylite_) {
+                out += "function',[" + function->canonical_formula(input_names_, output_names_) + "]\n";
+                continue;
             }
-            out += "MF" + std::to_string(++index) + "='" + term.name + "':'" + fis.type + "',[" +
-                   format_numbers(fis.parameters) + "]\n";
+            const detail::FisTerm fis = fuzzylite_ ? detail::ours_to_fuzzylite_fis(shape.type_name(), shape.parameters())
+                                                   : detail::ours_to_fis(shape.type_name(), shape.parameters());
+            if (fis.type.empty()) {
+                const detail::FisTerm extension = detail::ours_to_fuzzylite_fis(shape.type_name(), shape.parameters());
+                const bool function = shape.type_name() == "Function";
+                refuse("term '" + name + "." + term.name + "' of type " + std::string(shape.type_name()) + " (FIS has no such MF" +
+                       (!fuzzylite_ && (function || !extension.type.empty())
+                            ? "; fuzzylite's dialect has '" + (function ? std::string("function") : extension.type) + "')"
+                            : ")"));
+            }
+            out += fis.type + "',[" + format_numbers(fis.parameters) + "]\n";
         }
     }
 
@@ -192,6 +261,7 @@ private:
         std::vector<Hedge> hedges = proposition.hedges;  // in the order they apply
         const bool negated = !hedges.empty() && hedges.back().name() == "not";
         if (negated) hedges.pop_back();
+        if (fuzzylite_) return (negated ? "-" : "") + fuzzylite_code(proposition, hedges, rule);
         // The power the remaining hedges raise the degree to (very very = 4).
         double power = 1.0;
         for (const Hedge& hedge : hedges) {
@@ -231,6 +301,22 @@ private:
         return (negated ? "-" : "") + std::to_string(proposition.term + 1) + hedge;
     }
 
+    /// fuzzylite's FisExporter codes: the term index with one hedge's fraction, or 0.99 for any.
+    std::string fuzzylite_code(const Proposition& proposition, const std::vector<Hedge>& hedges, const Rule& rule) const {
+        std::string names;
+        for (const Hedge& hedge : hedges) names += (names.empty() ? "" : " ") + std::string(hedge.name());
+        const std::string index = std::to_string(proposition.term + 1);
+        if (names.empty()) return index;
+        if (names == "any") return "0.99";
+        if (names == "seldom") return index + ".01";
+        if (names == "somewhat") return index + ".05";
+        if (names == "very") return index + ".2";
+        if (names == "extremely") return index + ".3";
+        if (names == "very very") return index + ".4";
+        refuse("rule '" + rule.text + "': fuzzylite's FIS codes are one of seldom, somewhat, very, extremely, "
+               "very very or any (then 'not' outermost), not '" + names + "'");
+    }
+
     std::string rule_line(const Rule& rule, bool sugeno) const {
         Expression::Kind connective = Expression::Kind::proposition;
         std::vector<const Proposition*> propositions;
@@ -239,6 +325,11 @@ private:
         }
         std::vector<std::string> antecedents(engine_.inputs().size(), "0");
         for (const Proposition* proposition : propositions) {
+            if (proposition->output) {
+                // fuzzylite's exporter writes such rules without their antecedent; we refuse.
+                refuse("rule '" + rule.text + "': it tests output '" + engine_.outputs()[proposition->variable].name +
+                       "' (a chained engine), and a FIS rule's antecedent indices are the inputs'");
+            }
             if (antecedents[proposition->variable] != "0") {
                 refuse("rule '" + rule.text + "': it tests input '" + engine_.inputs()[proposition->variable].name +
                        "' twice, and a FIS rule has one index per input");
@@ -262,12 +353,22 @@ private:
         return line;
     }
 
+    static std::vector<std::string> names_of(const auto& variables) {
+        std::vector<std::string> names;
+        for (const auto& variable : variables) names.push_back(variable.name);
+        return names;
+    }
+
     const Engine& engine_;
     std::string source_;
+    FisOptions reading_;
+    bool fuzzylite_;
+    std::vector<std::string> input_names_ = names_of(engine_.inputs());
+    std::vector<std::string> output_names_ = names_of(engine_.outputs());
 };
 
 }  // namespace
 
-std::string to_fis(const Engine& engine) { return Writer(engine).write(); }
+std::string to_fis(const Engine& engine, const FisOptions& reading) { return Writer(engine, reading).write(); }
 
 }  // namespace fuzzy

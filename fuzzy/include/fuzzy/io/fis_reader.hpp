@@ -24,12 +24,18 @@ struct FisOptions {
     /// are equal are merged first, their weights combined by AggMethod
     /// (`WeightedDefuzzifier::merge`), which changes the result for 'max' and 'probor'.
     bool octave_sugeno_aggregation = false;
-    /// Read the file as fuzzylite 6's FIS importer does (which is how fuzzylite's own FIS
-    /// exports mean it): hedge codes .05 somewhat, .20 very, .30 extremely (fuzzylite's
-    /// S-curve, not mu^3), .40 very very, in antecedents and consequents alike, each consequent
-    /// hedge applied to the rule's degree and passed on to the next consequent (cumulative
-    /// consequent hedging), and `dsigmf` as |s1 - s2| (fuzzylite's SigmoidDifference) whatever
-    /// its parameters. false (the default): MATLAB's and Octave's meaning (docs/formats.md).
+    /// Read the file as fuzzylite 6 means it (its FisImporter, and its FisExporter's intent):
+    /// hedge codes .01 seldom, .05 somewhat, .20 very, .30 extremely (fuzzylite's S-curve, not
+    /// mu^3), .40 very very, the index 0.99 for "is any", in antecedents and consequents alike,
+    /// each consequent hedge applied to the rule's degree and passed on to the next consequent
+    /// (cumulative consequent hedging), `dsigmf` as |s1 - s2| (fuzzylite's SigmoidDifference)
+    /// whatever its parameters, the 'function' MF (a formula, fuzzylite's Function), and
+    /// fuzzylite's types: Type='tsukamoto', and in Sugeno and Tsukamoto files a weighted output
+    /// whose MFs are monotonic is Tsukamoto (WeightedAverage Automatic); Type='hybrid', whose
+    /// outputs with constant, linear or function MFs are Takagi-Sugeno (WeightedAverage) and the
+    /// others use DefuzzMethod. (fuzzylite's own importer gives a hybrid file's Sugeno outputs
+    /// DefuzzMethod too, which makes them constant: docs/formats.md.) false (the default):
+    /// MATLAB's and Octave's meaning, which refuses those extensions.
     bool fuzzylite_dialect = false;
 };
 
