@@ -171,6 +171,26 @@ TEST_CASE("merging equal Sugeno values, by hand", "[fis][octave][defuzzifier]") 
           Approx((probor * 10 + c * 20) / (probor + c)).epsilon(1e-14));
     CHECK(engine_with(R"({"type": "WeightedSum", "merge": "Maximum"})").evaluate(x)[0] ==
           Approx(a * 10 + c * 20).epsilon(1e-14));
+    // explain(): the merged group z = 10 (weight max(a, b) = a) counts once; its part of the
+    // output, a * 10 / (a + c), is shared by rules 1 and 2 in proportion to their weights, so
+    // the shares add up to the output.
+    for (const char* merge : {"Maximum", "AlgebraicSum"}) {
+        INFO(merge);
+        const fuzzy::Engine merged = engine_with(std::string(R"({"type": "WeightedAverage", "merge": ")") + merge + "\"}");
+        const fuzzy::Explanation why = merged.explain(x);
+        REQUIRE(why.fired.size() == 3);
+        const double w = std::string(merge) == "Maximum" ? a : probor;
+        CHECK(why.fired[0].contributions[0].share == Approx(w * 10 / (w + c) * a / (a + b)).epsilon(1e-14));
+        CHECK(why.fired[1].contributions[0].share == Approx(w * 10 / (w + c) * b / (a + b)).epsilon(1e-14));
+        CHECK(why.fired[2].contributions[0].share == Approx(c * 20 / (w + c)).epsilon(1e-14));
+        double total = 0.0;
+        for (const fuzzy::FiredRule& rule : why.fired) total += rule.contributions[0].share;
+        CHECK(total == Approx(why.outputs[0]).epsilon(1e-14));
+        CHECK(why.outputs[0] == merged.evaluate(x)[0]);
+    }
+    const fuzzy::Explanation summed = engine_with(R"({"type": "WeightedSum", "merge": "Maximum"})").explain(x);
+    CHECK(summed.fired[0].contributions[0].share + summed.fired[1].contributions[0].share == Approx(a * 10).epsilon(1e-14));
+    CHECK(summed.fired[2].contributions[0].share == Approx(c * 20).epsilon(1e-14));
     // The JSON writer keeps the key, and a wrong one is an error at its pointer.
     CHECK(fuzzy::to_json(engine_with(R"({"type": "WeightedAverage", "merge": "Maximum"})")).find(R"("merge": "Maximum")") !=
           std::string::npos);

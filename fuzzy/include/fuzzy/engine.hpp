@@ -37,7 +37,9 @@ struct FiredRule {
         /// Sugeno: the consequent's crisp value z (Tsukamoto: its term's inverse at the
         /// rule's degree). Mamdani: the centroid of the implied set.
         double value = 0.0;
-        /// Sugeno: w * z / sum(w), so the shares add up to the output. Mamdani: the share of
+        /// Sugeno: w * z / sum(w), so the shares add up to the output (an output that merges
+        /// equal z, WeightedDefuzzifier::merge, counts each group of equal z once and shares
+        /// its part among the group's rules in proportion to their w). Mamdani: the share of
         /// this rule's implied set in the summed area of all implied sets of that output.
         double share = 0.0;
     };

@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
+#include <vector>
 
 #include "defuzzifier/piecewise_linear.hpp"
 #include "engine/evaluation.hpp"
@@ -44,6 +46,42 @@ SetMoments moments(const ActivatedTerm& implied, Range range, const Defuzzifier*
     }
     if (result.area > 0.0) result.centroid = moment / result.area;
     return result;
+}
+
+/// An output that merges rules with equal z (Octave's Sugeno aggregation): each group of equal
+/// z counts once, with its weights merged by the s-norm as Evaluation::merged_sums() does;
+/// the group's part of the output is shared among its rules in proportion to their weights,
+/// so that the shares still add up to the output.
+/// (A template so that it may take the engine's private plan types.)
+template <class Output, class Member>
+void share_merged(const Output& output, std::vector<Member> members, Explanation& explanation) {
+    std::stable_sort(members.begin(), members.end(), [](const Member& a, const Member& b) { return a.z < b.z; });
+    struct Group {
+        std::size_t begin, end;
+        double weight, degrees;
+    };
+    std::vector<Group> groups;
+    double weight_sum = 0.0;
+    for (std::size_t end = members.size(); end > 0;) {
+        std::size_t begin = end - 1;
+        double weight = members[begin].degree;
+        double degrees = members[begin].degree;
+        while (begin > 0 && members[begin - 1].z == members[end - 1].z) {
+            --begin;
+            weight = output.merge(members[begin].degree, weight);
+            degrees += members[begin].degree;
+        }
+        groups.push_back({begin, end, weight, degrees});
+        weight_sum += weight;
+        end = begin;
+    }
+    for (const Group& group : groups) {
+        const double part = output.weighted->combine(group.weight * members[group.begin].z, weight_sum);
+        for (std::size_t k = group.begin; k < group.end; ++k) {
+            const double share = group.degrees > 0.0 ? part * members[k].degree / group.degrees : 0.0;
+            explanation.fired[members[k].fired].contributions[members[k].contribution].share = std::isnan(share) ? 0.0 : share;
+        }
+    }
 }
 
 }  // namespace
@@ -94,6 +132,13 @@ Explanation Engine::explain(std::span<const double> inputs) const {
         double degree;
     };
     std::vector<Pending> pending;
+    // The weighted rules of outputs that merge equal z (WeightedDefuzzifier::merge), whose
+    // shares come from their merged groups (below).
+    struct Member {
+        std::size_t fired, contribution;
+        double z, degree;
+    };
+    std::vector<std::vector<Member>> members(plan.outputs.size());
     for (const Fired& entry : fired_rules) {
         const std::size_t b = entry.block;
         const Plan::Block& block = plan.blocks[b];
@@ -117,6 +162,10 @@ Explanation Engine::explain(std::span<const double> inputs) const {
                 } else if (output.weighted != nullptr) {
                     contribution.value = evaluation.weighted_value(consequent, degree);
                     contribution.share = degree * contribution.value;  // divided below
+                    if (output.merge != nullptr) {
+                        members[consequent.output].push_back(
+                            {explanation.fired.size(), fired.contributions.size(), contribution.value, degree});
+                    }
                 } else {
                     const SetMoments m = moments(ActivatedTerm{consequent.term, degree, block.implication}, output.range,
                                                 output.defuzzifier);
@@ -134,12 +183,14 @@ Explanation Engine::explain(std::span<const double> inputs) const {
             FiredRule::Contribution& contribution = explanation.fired[p.fired].contributions[p.contribution];
             contribution.value = evaluation.weighted_value(*p.consequent, p.degree);
             contribution.share = p.degree * contribution.value;  // divided below
+            if (plan.outputs[o].merge != nullptr) members[o].push_back({p.fired, p.contribution, contribution.value, p.degree});
         }
         explanation.outputs[o] = evaluation.defuzzify(o);
     }
     for (FiredRule& fired : explanation.fired) {
         for (FiredRule::Contribution& contribution : fired.contributions) {
             const Plan::Output& output = plan.outputs[contribution.output];
+            if (output.merge != nullptr) continue;  // below
             if (output.weighted != nullptr) {
                 // The defuzzifier's own combination of this rule's w z with all weights: the
                 // shares then add up to the output for WeightedAverage and WeightedSum alike.
@@ -150,6 +201,9 @@ Explanation Engine::explain(std::span<const double> inputs) const {
                 contribution.share = total > 0.0 ? contribution.share / total : 0.0;
             }
         }
+    }
+    for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
+        if (plan.outputs[o].merge != nullptr) share_merged(plan.outputs[o], members[o], explanation);
     }
     return explanation;
 }
