@@ -78,7 +78,20 @@ TEST_CASE("every console block of the tutorial prints what the tutorial shows", 
     }
     CHECK(fs::exists(work / "plots" / "index.html"));
     CHECK(fs::exists(work / "explain.svg"));
+    // Step 6 promises that the edited rule shows in the surface, not only in two evaluations.
+    const std::string surface = "surface_power__temperature__outside.svg";
+    REQUIRE(fs::exists(work / "plots" / surface));
+    REQUIRE(fs::exists(work / "plots2" / surface));
+    CHECK(fuzzy::test::read_file(work / "plots" / surface) != fuzzy::test::read_file(work / "plots2" / surface));
     fs::remove_all(work);
+}
+
+TEST_CASE("the tutorial shows the rule file as it is", "[tutorial][docs]") {
+    // The console blocks run on examples/tutorial/heater.json, so the JSON a reader copies
+    // from step 1 must be that file, byte for byte.
+    const std::string markdown = fuzzy::test::read_file(FUZZY_TUTORIAL_MD);
+    CHECK(fenced_block_after(markdown, "## 1. Write the rule file", "json") ==
+          fuzzy::test::read_file(std::string(FUZZY_TUTORIAL_DIR) + "/heater.json"));
 }
 
 TEST_CASE("the tutorial shows the example program and its CMakeLists.txt as they are", "[tutorial][docs]") {
