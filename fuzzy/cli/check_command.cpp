@@ -112,7 +112,7 @@ void print_summary(std::ostream& out, const Engine& engine) {
 Command add_check_command(CLI::App& parent) {
     auto options = std::make_shared<CheckOptions>();
     CLI::App* command = parent.add_subcommand("check", "Validate a rule file and print a summary");
-    command->add_option("engine", options->engine_path, "Rule file (JSON or FLL), or - for stdin")
+    command->add_option("engine", options->engine_path, "Rule file (JSON, FLL, FCL or FIS), or - for stdin")
         ->type_name("ENGINE.json")
         ->required();
     add_format_option(*command, options->input_format);

@@ -72,8 +72,6 @@ std::string read_input_file(const std::string& path) {
     return text;
 }
 
-Engine load_engine_file(const std::string& path) { return load_any(path, ""); }
-
 std::string input_format_of(const std::string& path, const std::string& format) {
     if (!format.empty()) return format;
     const std::filesystem::path extension = std::filesystem::path(path).extension();

@@ -63,9 +63,6 @@ void add_decimals_option(CLI::App& command, NumberFormat& format);
 /// file and the system's reason when it cannot be read.
 [[nodiscard]] std::string read_input_file(const std::string& path);
 
-/// Reads and compiles a rule file; fuzzy::Error from the library passes through unchanged.
-[[nodiscard]] Engine load_engine_file(const std::string& path);
-
 /// The formats `--format` (and convert's `--from`) accept: "fis-octave" and "fis-fuzzylite"
 /// read a FIS file as Octave's toolkit and fuzzylite do (FisOptions).
 inline const std::vector<std::string> kInputFormats{"json", "fll", "fcl", "fis", "fis-octave", "fis-fuzzylite"};

@@ -66,7 +66,7 @@ Command add_eval_command(CLI::App& parent) {
     auto options = std::make_shared<EvalOptions>();
     CLI::App* command = parent.add_subcommand(
         "eval", "Evaluate the engine for NAME=VALUE inputs, or for each row of a data table");
-    command->add_option("engine", options->engine_path, "Rule file (JSON or FLL), or - for stdin")
+    command->add_option("engine", options->engine_path, "Rule file (JSON, FLL, FCL or FIS), or - for stdin")
         ->type_name("ENGINE.json")
         ->required();
     command->add_option("inputs", options->assignments, "One NAME=VALUE per input variable")

@@ -63,7 +63,7 @@ Command add_explain_command(CLI::App& parent) {
     auto options = std::make_shared<ExplainOptions>();
     CLI::App* command = parent.add_subcommand(
         "explain", "Evaluate once and list the fired rules with their activation and contributions");
-    command->add_option("engine", options->engine_path, "Rule file (JSON or FLL), or - for stdin")
+    command->add_option("engine", options->engine_path, "Rule file (JSON, FLL, FCL or FIS), or - for stdin")
         ->type_name("ENGINE.json")
         ->required();
     command->add_option("inputs", options->assignments, "One NAME=VALUE per input variable")

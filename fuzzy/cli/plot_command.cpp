@@ -1,4 +1,4 @@
-// fuzzy plot ENGINE.json --out DIR [--at NAME=VALUE ...] [--grid N]: one SVG per variable, one
+// fuzzy plot ENGINE --out DIR [--format F] [--at NAME=VALUE ...] [--grid N]: one SVG per variable, one
 // response surface per pair of inputs and output, and an index.html that shows them all.
 
 #include "plot_command.hpp"
@@ -22,6 +22,7 @@ namespace {
 
 struct PlotOptions {
     std::string engine_path;
+    std::string input_format;  ///< empty: by extension
     std::string out_dir;
     std::vector<std::string> at;
     int grid = 41;
@@ -104,7 +105,7 @@ std::string index_html(const Engine& engine, const std::vector<Picture>& variabl
 }
 
 void run_plot(const PlotOptions& options) {
-    const Engine engine = load_engine_file(options.engine_path);
+    const Engine engine = load_any(options.engine_path, options.input_format);
     const std::vector<double> held = held_inputs(engine, options.at);
 
     // Everything is rendered before anything is written, so a failure leaves no partial set.
@@ -161,12 +162,13 @@ Command add_plot_command(CLI::App& parent) {
     auto options = std::make_shared<PlotOptions>();
     CLI::App* command = parent.add_subcommand(
         "plot", "Write SVG plots of every variable and response surface, and an index.html, into a folder");
-    command->add_option("engine", options->engine_path, "Rule file (JSON), or - for stdin")
+    command->add_option("engine", options->engine_path, "Rule file (JSON, FLL, FCL or FIS), or - for stdin")
         ->type_name("ENGINE.json")
         ->required();
     command->add_option("--out", options->out_dir, "Folder to write into (created if missing)")
         ->type_name("DIR")
         ->required();
+    add_format_option(*command, options->input_format);
     command->add_option("--at", options->at,
                         "Value of an input held fixed in the surfaces (default: the middle of its range)")
         ->type_name("NAME=VALUE");

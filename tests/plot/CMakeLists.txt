@@ -16,6 +16,7 @@ target_link_libraries(fuzzy_plot_tests PRIVATE fuzzy::fuzzy fuzzy_test_main)
 target_include_directories(fuzzy_plot_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../cli)
 target_compile_definitions(fuzzy_plot_tests PRIVATE
   FUZZY_RULES_DIR="${FUZZY_SOURCE_RULES_DIR}"
+  FUZZY_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests"
   FUZZY_TEST_TMP_DIR="${FUZZY_PLOT_TEST_TMP_DIR}"
   FUZZY_XMLLINT="${FUZZY_XMLLINT_EXECUTABLE}"
   FUZZY_RSVG_CONVERT="${FUZZY_RSVG_CONVERT_EXECUTABLE}")

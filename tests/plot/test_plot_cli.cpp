@@ -17,6 +17,7 @@ namespace {
 
 const std::string kTool = FUZZY_CLI_PATH;
 const std::string kRules = FUZZY_RULES_DIR;
+const std::string kTests = FUZZY_TESTS_DIR;
 
 std::set<std::string> files_in(const std::filesystem::path& dir) {
     std::set<std::string> names;
@@ -24,7 +25,79 @@ std::set<std::string> files_in(const std::filesystem::path& dir) {
     return names;
 }
 
+// Checks one variable plot: it parses, and it draws one term path per term, `constants` of
+// them Sugeno markers (the counts come from the rule file, read by eye, not from the loader).
+void check_variable_plot(const std::filesystem::path& file, std::size_t terms, std::size_t constants) {
+    INFO(file.string());
+    const auto root = parse_svg(read_file(file));
+    CHECK(root->all("path", "term").size() == terms);
+    CHECK(root->all("path", "constant").size() == constants);
+}
+
 }  // namespace
+
+TEST_CASE("fuzzy plot reads FIS by extension", "[plot][cli][fis]") {
+    const std::filesystem::path dir = temp_path("plot_fis", "");
+    const auto result = run(kTool, {"plot", kTests + "/fis/octave/mamdani_tip_calculator.fis", "--out", dir.string(),
+                                    "--grid", "5"});
+    INFO(result.err);
+    REQUIRE(result.status == 0);
+    // FIS names are made identifiers ('Food-Quality' is Food_Quality); 2 inputs, 2 outputs.
+    const std::set<std::string> expected = {"index.html",
+                                            "input_Food_Quality.svg",
+                                            "input_Service.svg",
+                                            "output_Tip.svg",
+                                            "output_Check_Plus_Tip.svg",
+                                            "surface_Tip__Food_Quality__Service.svg",
+                                            "surface_Check_Plus_Tip__Food_Quality__Service.svg"};
+    REQUIRE(files_in(dir) == expected);
+    // [Input1] and [Input2] have two trapmf each, [Output1] and [Output2] three gaussmf each.
+    check_variable_plot(dir / "input_Food_Quality.svg", 2, 0);
+    check_variable_plot(dir / "input_Service.svg", 2, 0);
+    check_variable_plot(dir / "output_Tip.svg", 3, 0);
+    check_variable_plot(dir / "output_Check_Plus_Tip.svg", 3, 0);
+    for (const std::string surface :
+         {"surface_Tip__Food_Quality__Service.svg", "surface_Check_Plus_Tip__Food_Quality__Service.svg"}) {
+        CHECK(parse_svg(read_file(dir / surface))->all("rect", "cell").size() == 25);
+    }
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("fuzzy plot reads FLL from stdin with --format fll", "[plot][cli][fll]") {
+    // An FLL file of the collision-avoidance base, written by the tool itself.
+    const std::filesystem::path fll = temp_path("plot_ca", ".fll");
+    const auto converted = run(kTool, {"convert", kRules + "/collision_avoidance_paper.json", fll.string()});
+    REQUIRE(converted.status == 0);
+    const std::string text = read_file(fll);
+    REQUIRE(text.rfind("Engine: collision_avoidance_paper", 0) == 0);
+
+    const std::filesystem::path dir = temp_path("plot_fll", "");
+    // Without --format, standard input is JSON, and FLL is no JSON.
+    const auto as_json = run(kTool, {"plot", "-", "--out", dir.string()}, text);
+    CHECK(as_json.status == 2);
+    CHECK(as_json.err.rfind("fuzzy: <stdin>", 0) == 0);
+    CHECK_FALSE(std::filesystem::exists(dir));
+
+    const auto result = run(kTool, {"plot", "-", "--format", "fll", "--out", dir.string(), "--grid", "4"}, text);
+    INFO(result.err);
+    REQUIRE(result.status == 0);
+    const std::set<std::string> expected = {
+        "index.html", "input_d_obs.svg", "input_v_rel.svg", "input_theta.svg", "input_phi.svg",
+        "output_psi_ca.svg", "surface_psi_ca__d_obs__v_rel.svg", "surface_psi_ca__d_obs__theta.svg",
+        "surface_psi_ca__d_obs__phi.svg", "surface_psi_ca__v_rel__theta.svg", "surface_psi_ca__v_rel__phi.svg",
+        "surface_psi_ca__theta__phi.svg"};
+    REQUIRE(files_in(dir) == expected);
+    // rules/collision_avoidance_paper.json: d_obs Near/Far, v_rel S/M/B, theta 7 sectors,
+    // phi 5 sectors; psi_ca is zero-order Sugeno with 10 constants.
+    check_variable_plot(dir / "input_d_obs.svg", 2, 0);
+    check_variable_plot(dir / "input_v_rel.svg", 3, 0);
+    check_variable_plot(dir / "input_theta.svg", 7, 0);
+    check_variable_plot(dir / "input_phi.svg", 5, 0);
+    check_variable_plot(dir / "output_psi_ca.svg", 10, 10);
+    CHECK(parse_svg(read_file(dir / "surface_psi_ca__theta__phi.svg"))->all("rect", "cell").size() == 16);
+    std::filesystem::remove_all(dir);
+    std::filesystem::remove(fll);
+}
 
 TEST_CASE("fuzzy plot writes one SVG per variable and per surface, and an index", "[plot][cli]") {
     const std::filesystem::path dir = temp_path("plot_ca", "");
