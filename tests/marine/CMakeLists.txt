@@ -7,6 +7,7 @@ target_compile_definitions(marine_tests PRIVATE
   MARINE_TEST_RULES_DIR="${FUZZY_SOURCE_RULES_DIR}"
   MARINE_TEST_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/marine/scenarios"
   MARINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  MARINE_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
   MVFF_EXECUTABLE="$<TARGET_FILE:mvff>")
 add_dependencies(marine_tests mvff)
 fuzzy_set_warnings(marine_tests)
