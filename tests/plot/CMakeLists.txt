@@ -29,9 +29,24 @@ catch_discover_tests(fuzzy_plot_tests)
 
 # One term plot and one rule viewer, rasterised by librsvg and compared with committed PNGs
 # (tests/plot/reference/README.md says how to regenerate them); a third run moves a term and
-# must be caught. Needs rsvg-convert (Debian librsvg2-bin) and python3.
+# must be caught. Needs rsvg-convert (Debian librsvg2-bin), python3 and the DejaVu fonts the
+# references were drawn with (fonts-dejavu-core); FUZZY_REQUIRE_RSVG makes their absence an
+# error rather than a skipped test.
 find_package(Python3 COMPONENTS Interpreter)
-if(TARGET fuzzy_cli AND FUZZY_RSVG_CONVERT_EXECUTABLE AND Python3_Interpreter_FOUND)
+find_file(FUZZY_DEJAVU_SANS_FONT DejaVuSans.ttf
+  PATHS /usr/share/fonts /usr/local/share/fonts PATH_SUFFIXES truetype/dejavu dejavu TTF
+  DOC "DejaVu Sans (fonts-dejavu-core), which the reference PNGs were drawn with")
+set(missing)
+if(NOT FUZZY_RSVG_CONVERT_EXECUTABLE)
+  list(APPEND missing "rsvg-convert (Debian librsvg2-bin)")
+endif()
+if(NOT Python3_Interpreter_FOUND)
+  list(APPEND missing "python3")
+endif()
+if(NOT FUZZY_DEJAVU_SANS_FONT)
+  list(APPEND missing "DejaVuSans.ttf (Debian fonts-dejavu-core)")
+endif()
+if(TARGET fuzzy_cli AND NOT missing)
   foreach(case IN ITEMS term explain moved)
     add_test(NAME fuzzy_plot_png_${case}
       COMMAND ${CMAKE_COMMAND}
@@ -46,6 +61,13 @@ if(TARGET fuzzy_cli AND FUZZY_RSVG_CONVERT_EXECUTABLE AND Python3_Interpreter_FO
         -P ${CMAKE_CURRENT_SOURCE_DIR}/run_png_test.cmake)
     set_tests_properties(fuzzy_plot_png_${case} PROPERTIES LABELS "plot" TIMEOUT 300)
   endforeach()
-else()
-  message(STATUS "fuzzy tests: rsvg-convert or python3 missing, skipping the PNG comparison")
+elseif(TARGET fuzzy_cli)
+  list(JOIN missing ", " missing_text)
+  if(FUZZY_REQUIRE_RSVG)
+    message(FATAL_ERROR "fuzzy tests: the PNG reference tests of the plots need ${missing_text}. "
+                        "Install them (scripts/setup-debian.sh), or configure with "
+                        "-DFUZZY_REQUIRE_RSVG=OFF to build the tests without them.")
+  endif()
+  message(WARNING "fuzzy tests: ${missing_text} missing and FUZZY_REQUIRE_RSVG is OFF: "
+                  "the PNG reference tests of the plots are not run")
 endif()
