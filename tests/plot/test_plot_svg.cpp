@@ -116,6 +116,45 @@ TEST_CASE("the crisp marker of a Mamdani inference sits at the output's pixel", 
     CHECK(rows[0]->all("path", "implied").size() == 2);  // alpha is B, beta is S
 }
 
+TEST_CASE("each antecedent panel marks the term's membership at the input", "[plot][inference]") {
+    // Peak is a triangle with feet 2 and 8 and its peak at 6; Up rises from 0 at 0 to 1 at 10.
+    const fuzzy::Engine engine = fuzzy::load_engine_from_string(R"({
+      "name": "levels",
+      "inputs": [{"name": "x", "range": [0, 10], "terms": [{"name": "Peak", "type": "Triangle", "parameters": [2, 6, 8]}]},
+                 {"name": "y", "range": [0, 10], "terms": [{"name": "Up", "type": "Ramp", "parameters": [0, 10]}]}],
+      "outputs": [{"name": "z", "range": [0, 1], "defuzzifier": "Centroid",
+                   "terms": [{"name": "Low", "type": "Triangle", "parameters": [0, 0, 1]},
+                             {"name": "High", "type": "Triangle", "parameters": [0, 1, 1]}]}],
+      "rule_blocks": [{"rules": ["if x is Peak and y is not Up then z is High", "if x is very Peak then z is Low"]}]
+    })");
+    // x = 3: Peak = (3 - 2) / (6 - 2) = 0.25, very Peak = 0.25^2 = 0.0625. y = 4: Up = 0.4, not Up = 0.6.
+    const auto root = parse_svg(fuzzy::plot::plot_inference(engine, std::vector<double>{3.0, 4.0}));
+    const auto rows = root->all("g", "rule-row");
+    REQUIRE(rows.size() == 2);
+    struct Expected {
+        std::size_t row, column;
+        std::string term;
+        double degree;
+    };
+    for (const Expected& e : {Expected{0, 0, "Peak", 0.25}, Expected{0, 1, "Up", 0.6}, Expected{1, 0, "Peak", 0.0625}}) {
+        INFO("row " << e.row << " column " << e.column);
+        const auto panels = rows[e.row]->all("g", "antecedent");
+        REQUIRE(panels.size() == 2);  // one per input, used or not
+        const auto lines = panels[e.column]->all("line", "antecedent-degree");
+        REQUIRE(lines.size() == 1);
+        CHECK(lines[0]->attribute("data-term") == e.term);
+        CHECK(std::stod(lines[0]->attribute("data-degree")) == Approx(e.degree).epsilon(1e-12));
+        // Horizontal, at the degree's pixel row of the panel's own mapping, across the panel.
+        const double py = fuzzy::test::panel_y_px(*panels[e.column], e.degree);
+        CHECK(std::stod(lines[0]->attribute("y1")) == Approx(py).margin(0.001));
+        CHECK(std::stod(lines[0]->attribute("y2")) == Approx(py).margin(0.001));
+        CHECK(std::stod(lines[0]->attribute("x1")) == Approx(fuzzy::test::panel_x_px(*panels[e.column], 0.0)).margin(0.001));
+        CHECK(std::stod(lines[0]->attribute("x2")) == Approx(fuzzy::test::panel_x_px(*panels[e.column], 10.0)).margin(0.001));
+    }
+    // The second rule does not use y: its y panel has no level.
+    CHECK(rows[1]->all("g", "antecedent")[1]->all("line", "antecedent-degree").empty());
+}
+
 TEST_CASE("a Sugeno inference shows each rule's value and weight and the crisp result", "[plot][inference][sugeno]") {
     const fuzzy::Engine engine = rule_file("collision_avoidance_paper.json");
     const std::vector<double> inputs{1.0, 0.2, 20.0, -100.0};

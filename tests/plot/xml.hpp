@@ -188,4 +188,11 @@ inline double panel_x_px(const XmlElement& panel, double x) {
     return p0 + (x - d0) / (d1 - d0) * (p1 - p0);
 }
 
+/// The pixel row of data value `y` in a panel, from the panel's own data-y-* mapping.
+inline double panel_y_px(const XmlElement& panel, double y) {
+    const auto [d0, d1] = number_pair(panel.attribute("data-y-domain"));
+    const auto [p0, p1] = number_pair(panel.attribute("data-y-px"));
+    return p0 + (y - d0) / (d1 - d0) * (p1 - p0);
+}
+
 }  // namespace fuzzy::test

@@ -70,6 +70,18 @@ void input_marker(SvgWriter& svg, const Column& column, double top_px, double va
                          {"y2", num(top_px + kPanelHeight)}, {"stroke", kInputColour}, {"stroke-width", "1.5"}});
 }
 
+// The antecedent's degree at the input, as MATLAB's rule viewer shows it by filling the term up
+// to that level: a horizontal line across the panel, so the rule's weight (the norm of these
+// levels) can be read off the row.
+void degree_line(SvgWriter& svg, const Column& column, const Scale& y, std::string_view term_name, double degree) {
+    if (!std::isfinite(degree)) return;
+    const double py = y(degree);
+    svg.element("line", {{"class", "antecedent-degree"}, {"data-term", std::string(term_name)},
+                         {"data-degree", precise(degree)}, {"x1", num(column.x.px_min)}, {"y1", num(py)},
+                         {"x2", num(column.x.px_max)}, {"y2", num(py)}, {"stroke", kInputColour},
+                         {"stroke-width", "1"}, {"stroke-dasharray", "4 2"}});
+}
+
 void draw_curve(SvgWriter& svg, const std::function<double(double)>& f, const Term& shape, const Column& column,
                 const Scale& y, const std::string& colour, std::string_view cls, std::string_view term_name,
                 bool outline_only, int samples = 200) {
@@ -186,6 +198,7 @@ std::string plot_inference(const Engine& engine, std::span<const double> inputs)
                     draw_curve(svg, [&](double v) { return hedged(hedges, shape.membership(v)); }, shape, column, y,
                                category_colour(p->term), "term", term.name, false,
                                hedges.empty() && shape.is_piecewise_linear() ? 0 : 200);
+                    degree_line(svg, column, y, term.name, hedged(hedges, shape.membership(used[column.index])));
                 }
                 input_marker(svg, column, top, used[column.index]);
             } else {

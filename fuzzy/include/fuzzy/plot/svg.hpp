@@ -45,7 +45,9 @@ struct SurfaceOptions {
                                        const SurfaceOptions& options = {});
 
 /// A rule viewer in the style of MATLAB's: one row per fired rule with, for each input the
-/// rule uses, its term's membership function and the input value marked, and for each output
+/// rule uses, its term's membership function (hedges applied), the input value marked and a
+/// `<line class="antecedent-degree" data-degree="...">` at the term's membership at the input
+/// (the value the rule used, after range locking), and for each output
 /// the implied fuzzy set (Mamdani) or the crisp consequent value as a bar of the rule's weight
 /// (Sugeno); a last row shows each aggregated output with the crisp result marked by a
 /// `<line class="crisp">`. `inputs` holds one value per engine input, in input order.
