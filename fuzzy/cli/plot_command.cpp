@@ -3,13 +3,16 @@
 
 #include "plot_command.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -57,11 +60,40 @@ std::vector<double> held_inputs(const Engine& engine, const std::vector<std::str
             throw UsageError(cat({"--at: malformed value '", assignment.substr(equals + 1), "' for input '", name,
                                   "' (expected a finite number)"}));
         }
+        // Allowed, since the rules are defined beyond the range too, but likely a slip (a unit,
+        // a sign): say so on stderr and go on.
+        const Range& range = engine.inputs()[*index].range;
+        if (*value < range.min || *value > range.max) {
+            std::cerr << "fuzzy: warning: --at: " << name << " = " << format_number(*value, {})
+                      << " is outside the range " << format_range(range.min, range.max) << " of input '" << name
+                      << "'\n";
+        }
         values[*index] = *value;
         given[*index] = true;
     }
     return values;
 }
+
+// Picture file names, made unique: "surface_o__x__y__z.svg" is both (x__y, z) and (x, y__z), and
+// "input_A.svg" and "input_a.svg" are one file on case-insensitive file systems. A repeated
+// name gets "_2", "_3", ... before its extension, in the order the pictures are made.
+class UniqueNames {
+public:
+    std::string take(const std::string& stem, std::string_view extension) {
+        std::string name = cat({stem, extension});
+        for (int k = 2; !taken_.insert(folded(name)).second; ++k) {
+            name = cat({stem, "_", std::to_string(k), extension});
+        }
+        return name;
+    }
+
+private:
+    static std::string folded(std::string text) {
+        for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return text;
+    }
+    std::set<std::string> taken_{"index.html"};
+};
 
 std::string html_escape(std::string_view text) {
     std::string result;
@@ -115,12 +147,13 @@ void run_plot(const PlotOptions& options) {
         list.push_back(picture);
         files.emplace_back(std::move(picture), std::move(svg));
     };
+    UniqueNames names;
     for (const InputVariable& input : engine.inputs()) {
-        add(variables, {cat({"input_", file_stem(input.name), ".svg"}), cat({"input ", input.name})},
+        add(variables, {names.take(cat({"input_", file_stem(input.name)}), ".svg"), cat({"input ", input.name})},
             plot::plot_variable(engine, input.name));
     }
     for (const OutputVariable& output : engine.outputs()) {
-        add(variables, {cat({"output_", file_stem(output.name), ".svg"}), cat({"output ", output.name})},
+        add(variables, {names.take(cat({"output_", file_stem(output.name)}), ".svg"), cat({"output ", output.name})},
             plot::plot_variable(engine, output.name));
     }
     const plot::SurfaceOptions surface_options{options.grid};
@@ -130,7 +163,8 @@ void run_plot(const PlotOptions& options) {
                 const std::string& name_a = engine.inputs()[a].name;
                 const std::string& name_b = engine.inputs()[b].name;
                 add(surfaces,
-                    {cat({"surface_", file_stem(output.name), "__", file_stem(name_a), "__", file_stem(name_b), ".svg"}),
+                    {names.take(cat({"surface_", file_stem(output.name), "__", file_stem(name_a), "__", file_stem(name_b)}),
+                                ".svg"),
                      cat({output.name, " over ", name_a, " and ", name_b})},
                     plot::plot_surface(engine, name_a, name_b, output.name, held, surface_options));
             }

@@ -128,6 +128,64 @@ TEST_CASE("fuzzy plot writes one SVG per variable and per surface, and an index"
     std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("fuzzy plot gives pictures whose names would clash files of their own", "[plot][cli]") {
+    // Surfaces (x__y, z) and (x, y__z) of output o both make "surface_o__x__y__z"; inputs A and
+    // a make input_A.svg and input_a.svg, one file where case is not kept.
+    const std::string rules = R"({
+      "name": "clash",
+      "inputs": [
+        {"name": "x__y", "range": [0, 1], "terms": [{"name": "T", "type": "Ramp", "parameters": [0, 1]}]},
+        {"name": "z", "range": [0, 1], "terms": [{"name": "T", "type": "Ramp", "parameters": [0, 1]}]},
+        {"name": "x", "range": [0, 1], "terms": [{"name": "T", "type": "Ramp", "parameters": [0, 1]}]},
+        {"name": "y__z", "range": [0, 1], "terms": [{"name": "T", "type": "Ramp", "parameters": [0, 1]}]},
+        {"name": "A", "range": [0, 1], "terms": [{"name": "T", "type": "Ramp", "parameters": [0, 1]}]},
+        {"name": "a", "range": [0, 1], "terms": [{"name": "T", "type": "Ramp", "parameters": [0, 1]}]}
+      ],
+      "outputs": [{"name": "o", "range": [0, 1], "defuzzifier": "WeightedAverage",
+                   "terms": [{"name": "one", "type": "Constant", "parameters": [1]}]}],
+      "rule_blocks": [{"rules": ["if x__y is T and z is T and x is T and y__z is T and A is T and a is T then o is one"]}]
+    })";
+    const std::filesystem::path dir = temp_path("plot_clash", "");
+    const auto result = run(kTool, {"plot", "-", "--out", dir.string(), "--grid", "2"}, rules);
+    INFO(result.err);
+    REQUIRE(result.status == 0);
+    // 6 inputs, 1 output, 15 surfaces and the index: 23 files, none written over another.
+    const std::set<std::string> files = files_in(dir);
+    CHECK(files.size() == 23);
+    CHECK(files.count("surface_o__x__y__z.svg") == 1);    // (x__y, z), made first
+    CHECK(files.count("surface_o__x__y__z_2.svg") == 1);  // (x, y__z)
+    CHECK(files.count("input_A.svg") == 1);
+    CHECK(files.count("input_a_2.svg") == 1);
+    CHECK(files.count("surface_o__A__a.svg") == 1);
+    // Each name shows what its caption says.
+    const std::string index = read_file(dir / "index.html");
+    CHECK(index.find("<a href=\"surface_o__x__y__z.svg\"><img src=\"surface_o__x__y__z.svg\" alt=\"o over x__y and z\">") !=
+          std::string::npos);
+    CHECK(index.find("<a href=\"surface_o__x__y__z_2.svg\"><img src=\"surface_o__x__y__z_2.svg\" alt=\"o over x and y__z\">") !=
+          std::string::npos);
+    const auto second = parse_svg(read_file(dir / "surface_o__x__y__z_2.svg"));
+    const auto labels = second->all("text", "axis-label");
+    REQUIRE(labels.size() >= 2);
+    CHECK(labels[0]->text == "x");
+    CHECK(labels[1]->text == "y__z");
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("fuzzy plot warns about an --at value outside the input's range, and plots", "[plot][cli]") {
+    const std::filesystem::path dir = temp_path("plot_at_out", "");
+    const auto result = run(kTool, {"plot", kRules + "/collision_avoidance_paper.json", "--out", dir.string(),
+                                    "--at", "d_obs=7", "--at", "theta=-180", "--grid", "2"});
+    CHECK(result.status == 0);
+    CHECK(result.out.empty());
+    // d_obs is [0, 5] nm; theta = -180 is on its range's edge, which is inside.
+    CHECK(result.err == "fuzzy: warning: --at: d_obs = 7 is outside the range [0, 5] of input 'd_obs'\n");
+    const auto surface = parse_svg(read_file(dir / "surface_psi_ca__v_rel__phi.svg"));
+    const auto held = surface->all("text", "fixed-inputs");
+    REQUIRE(held.size() == 1);
+    CHECK(held[0]->text == "d_obs = 7, theta = -180");
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("fuzzy plot reports bad arguments in one line with status 2 and writes nothing", "[plot][cli][errors]") {
     const std::filesystem::path dir = temp_path("plot_bad", "");
     const std::string rules = kRules + "/track_keeping.json";
