@@ -1,15 +1,18 @@
-// fuzzy plot ENGINE.json --out DIR [--at NAME=VALUE ...] [--grid N]: one SVG per variable, one
+// fuzzy plot ENGINE --out DIR [--format F] [--at NAME=VALUE ...] [--grid N]: one SVG per variable, one
 // response surface per pair of inputs and output, and an index.html that shows them all.
 
 #include "plot_command.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -22,6 +25,7 @@ namespace {
 
 struct PlotOptions {
     std::string engine_path;
+    std::string input_format;  ///< empty: by extension
     std::string out_dir;
     std::vector<std::string> at;
     int grid = 41;
@@ -56,11 +60,40 @@ std::vector<double> held_inputs(const Engine& engine, const std::vector<std::str
             throw UsageError(cat({"--at: malformed value '", assignment.substr(equals + 1), "' for input '", name,
                                   "' (expected a finite number)"}));
         }
+        // Allowed, since the rules are defined beyond the range too, but likely a slip (a unit,
+        // a sign): say so on stderr and go on.
+        const Range& range = engine.inputs()[*index].range;
+        if (*value < range.min || *value > range.max) {
+            std::cerr << "fuzzy: warning: --at: " << name << " = " << format_number(*value, {})
+                      << " is outside the range " << format_range(range.min, range.max) << " of input '" << name
+                      << "'\n";
+        }
         values[*index] = *value;
         given[*index] = true;
     }
     return values;
 }
+
+// Picture file names, made unique: "surface_o__x__y__z.svg" is both (x__y, z) and (x, y__z), and
+// "input_A.svg" and "input_a.svg" are one file on case-insensitive file systems. A repeated
+// name gets "_2", "_3", ... before its extension, in the order the pictures are made.
+class UniqueNames {
+public:
+    std::string take(const std::string& stem, std::string_view extension) {
+        std::string name = cat({stem, extension});
+        for (int k = 2; !taken_.insert(folded(name)).second; ++k) {
+            name = cat({stem, "_", std::to_string(k), extension});
+        }
+        return name;
+    }
+
+private:
+    static std::string folded(std::string text) {
+        for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return text;
+    }
+    std::set<std::string> taken_{"index.html"};
+};
 
 std::string html_escape(std::string_view text) {
     std::string result;
@@ -104,7 +137,7 @@ std::string index_html(const Engine& engine, const std::vector<Picture>& variabl
 }
 
 void run_plot(const PlotOptions& options) {
-    const Engine engine = load_engine_file(options.engine_path);
+    const Engine engine = load_any(options.engine_path, options.input_format);
     const std::vector<double> held = held_inputs(engine, options.at);
 
     // Everything is rendered before anything is written, so a failure leaves no partial set.
@@ -114,12 +147,13 @@ void run_plot(const PlotOptions& options) {
         list.push_back(picture);
         files.emplace_back(std::move(picture), std::move(svg));
     };
+    UniqueNames names;
     for (const InputVariable& input : engine.inputs()) {
-        add(variables, {cat({"input_", file_stem(input.name), ".svg"}), cat({"input ", input.name})},
+        add(variables, {names.take(cat({"input_", file_stem(input.name)}), ".svg"), cat({"input ", input.name})},
             plot::plot_variable(engine, input.name));
     }
     for (const OutputVariable& output : engine.outputs()) {
-        add(variables, {cat({"output_", file_stem(output.name), ".svg"}), cat({"output ", output.name})},
+        add(variables, {names.take(cat({"output_", file_stem(output.name)}), ".svg"), cat({"output ", output.name})},
             plot::plot_variable(engine, output.name));
     }
     const plot::SurfaceOptions surface_options{options.grid};
@@ -129,7 +163,8 @@ void run_plot(const PlotOptions& options) {
                 const std::string& name_a = engine.inputs()[a].name;
                 const std::string& name_b = engine.inputs()[b].name;
                 add(surfaces,
-                    {cat({"surface_", file_stem(output.name), "__", file_stem(name_a), "__", file_stem(name_b), ".svg"}),
+                    {names.take(cat({"surface_", file_stem(output.name), "__", file_stem(name_a), "__", file_stem(name_b)}),
+                                ".svg"),
                      cat({output.name, " over ", name_a, " and ", name_b})},
                     plot::plot_surface(engine, name_a, name_b, output.name, held, surface_options));
             }
@@ -161,12 +196,13 @@ Command add_plot_command(CLI::App& parent) {
     auto options = std::make_shared<PlotOptions>();
     CLI::App* command = parent.add_subcommand(
         "plot", "Write SVG plots of every variable and response surface, and an index.html, into a folder");
-    command->add_option("engine", options->engine_path, "Rule file (JSON), or - for stdin")
+    command->add_option("engine", options->engine_path, "Rule file (JSON, FLL, FCL or FIS), or - for stdin")
         ->type_name("ENGINE.json")
         ->required();
     command->add_option("--out", options->out_dir, "Folder to write into (created if missing)")
         ->type_name("DIR")
         ->required();
+    add_format_option(*command, options->input_format);
     command->add_option("--at", options->at,
                         "Value of an input held fixed in the surfaces (default: the middle of its range)")
         ->type_name("NAME=VALUE");
