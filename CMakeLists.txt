@@ -18,7 +18,7 @@ option(FUZZY_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(FUZZY_BUILD_FUZZERS "Build the libFuzzer targets (clang only; use a separate build dir)" OFF)
 # The PNG reference tests of the plots need rsvg-convert, python3 and the DejaVu fonts; missing
 # any of them used to skip those tests silently, so by default it stops the configuration.
-option(FUZZY_REQUIRE_RSVG "With the tests: fail to configure when the PNG reference tests cannot run" ON)
+option(FUZZY_REQUIRE_RSVG "With the tests: fail to configure when the PNG reference tests cannot run (scripts/test.sh sets it)" OFF)
 option(FUZZY_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(FUZZY_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
 
