@@ -1,9 +1,10 @@
 #include "fuzzy/activation.hpp"
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <utility>
+
+#include "number_text.hpp"
 
 namespace fuzzy {
 namespace {
@@ -32,11 +33,6 @@ constexpr double kEqualityTolerance = 1e-6;
 
 bool nearly_equal(double a, double b) noexcept { return a == b || std::abs(a - b) < kEqualityTolerance; }
 
-std::string number(double value) {
-    char buffer[32];
-    const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return error == std::errc() ? std::string(buffer, end) : std::string("nan");
-}
 
 }  // namespace
 
@@ -86,14 +82,14 @@ std::string to_fll(const Activation& activation) {
     switch (activation.method) {
         case Activation::Method::first:
         case Activation::Method::last:
-            text += " " + std::to_string(activation.rules) + " " + number(activation.threshold);
+            text += " " + std::to_string(activation.rules) + " " + detail::shortest_text(activation.threshold);
             break;
         case Activation::Method::highest:
         case Activation::Method::lowest:
             text += " " + std::to_string(activation.rules);
             break;
         case Activation::Method::threshold:
-            text += " " + std::string(to_string(activation.comparison)) + " " + number(activation.threshold);
+            text += " " + std::string(to_string(activation.comparison)) + " " + detail::shortest_text(activation.threshold);
             break;
         case Activation::Method::general:
         case Activation::Method::proportional:

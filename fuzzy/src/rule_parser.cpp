@@ -8,6 +8,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/rule.hpp"
 #include "fuzzy/variable.hpp"
+#include "number_text.hpp"
 
 namespace fuzzy {
 namespace {
@@ -314,11 +315,7 @@ std::string to_string(const Rule& rule, const std::vector<InputVariable>& inputs
         if (i > 0) text += " and ";
         text += proposition_text(rule.consequents[i], outputs);
     }
-    if (rule.weight != 1.0) {
-        char buffer[32];
-        const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, rule.weight);
-        text += " with " + std::string(buffer, ec == std::errc() ? ptr : buffer);
-    }
+    if (rule.weight != 1.0) text += " with " + detail::shortest_text(rule.weight);
     return text;
 }
 

@@ -25,6 +25,7 @@
 #include "fuzzy/norm.hpp"
 #include "fuzzy/term.hpp"
 #include "io/fuzzylite_names.hpp"
+#include "io/fuzzylite_parameters.hpp"
 #include "io/text_file.hpp"
 
 namespace fuzzy {
@@ -797,40 +798,13 @@ private:
         for (const Token& parameter : raw.parameters) values.push_back(number_of(parameter));
         const auto fuzzylite = std::find_if(kFuzzyliteTerms.begin(), kFuzzyliteTerms.end(),
                                             [&](const FuzzyliteTerm& t) { return t.name == raw.type_name; });
-        double height = 1.0;
-        const std::string& name = raw.type_name;
-        if (name == "Constant") {
-            if (values.size() != 1) {
-                fail(raw.type.line, raw.first_column,
-                     "Constant expects one value (fuzzylite's Constant has no height), got " + std::to_string(values.size()));
-            }
-        } else if (name == "Linear") {
-            // As fuzzylite: one coefficient per input in order, then an optional constant;
-            // missing ones count as 0.
-            if (values.size() > input_count + 1) {
-                fail(raw.parameters[input_count + 1],
-                     "Linear expects at most " + std::to_string(input_count + 1) +
-                         " coefficients (one per input, then a constant), got " + std::to_string(values.size()));
-            }
-            if (values.size() <= input_count) {
-                values.resize(input_count, 0.0);
-                values.push_back(0.0);
-            }
-        } else if (name == "Discrete") {
-            if (values.size() % 2 == 1) {
-                height = values.back();
-                values.pop_back();
-            }
-        } else if (values.size() == fuzzylite->parameters + 1) {
-            height = values.back();
-            values.pop_back();
-        } else if (values.size() != fuzzylite->parameters) {
-            fail(raw.type.line, raw.first_column,
-                 name + " expects " + std::to_string(fuzzylite->parameters) + " parameters (" +
-                     std::string(fuzzylite->meaning) + ") and an optional height, got " + std::to_string(values.size()));
+        const detail::FuzzyliteParameters split = detail::split_fuzzylite_parameters(*fuzzylite, values, input_count);
+        if (!split.error.empty()) {
+            if (split.error_parameter < raw.parameters.size()) fail(raw.parameters[split.error_parameter], split.error);
+            fail(raw.type.line, raw.first_column, split.error);
         }
         try {
-            return make_term(name, values, height, input_count);
+            return make_term(raw.type_name, split.shape, split.height, input_count);
         } catch (const Error& error) {
             fail(raw.type.line, raw.first_column, error.detail());
         }

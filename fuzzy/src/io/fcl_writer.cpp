@@ -1,18 +1,17 @@
 #include "fuzzy/io/fcl_writer.hpp"
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <span>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <utility>
 #include <vector>
 
 #include "fuzzy/defuzzifier.hpp"
 #include "fuzzy/error.hpp"
+#include "number_text.hpp"
 #include "fuzzy/io/fll_reader.hpp"
 #include "fuzzy/rule.hpp"
 #include "fuzzy/term.hpp"
@@ -62,14 +61,7 @@ constexpr std::array<std::string_view, 20> kTerms = {
     "GaussianProduct", "Linear", "PiShape", "Ramp",   "Rectangle", "SShape",           "Sigmoid",
     "SigmoidDifference", "SigmoidProduct", "Spike", "Trapezoid", "Triangle", "ZShape"};
 
-std::string format_number(double value) {
-    if (std::isnan(value)) return "nan";
-    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-    std::array<char, 64> buffer{};
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    if (result.ec != std::errc{}) return "nan";  // cannot happen: 64 chars always suffice
-    return {buffer.data(), result.ptr};
-}
+std::string format_number(double value) { return detail::shortest_text(value); }
 
 template <std::size_t N>
 std::string keyword(const std::array<Keyword, N>& table, std::string_view ours, std::string_view what,

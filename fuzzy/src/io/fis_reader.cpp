@@ -25,6 +25,7 @@
 #include "fuzzy/term.hpp"
 #include "io/fis_names.hpp"
 #include "io/text_file.hpp"
+#include "number_text.hpp"
 
 namespace fuzzy {
 namespace {
@@ -798,11 +799,7 @@ private:
             any = true;
         }
         if (!any) fail(raw.consequent_at.front(), "a rule needs at least one nonzero consequent index");
-        if (raw.weight != 1.0) {
-            std::array<char, 32> buffer{};
-            const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), raw.weight);
-            text += " with " + std::string(buffer.data(), result.ptr);
-        }
+        if (raw.weight != 1.0) text += " with " + detail::shortest_text(raw.weight);
         return text;
     }
 
@@ -888,11 +885,7 @@ private:
         return (digits < 10 ? "0" : "") + std::to_string(digits);
     }
 
-    static std::string format(double value) {
-        std::array<char, 32> buffer{};
-        const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-        return {buffer.data(), result.ptr};
-    }
+    static std::string format(double value) { return detail::shortest_text(value); }
 
     std::string_view text_;
     std::string source_;

@@ -1,17 +1,16 @@
 #include "fuzzy/io/fis_writer.hpp"
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <span>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 #include "fuzzy/defuzzifier.hpp"
 #include "fuzzy/error.hpp"
+#include "number_text.hpp"
 #include "fuzzy/io/fis_reader.hpp"
 #include "fuzzy/io/fll_reader.hpp"
 #include "fuzzy/rule.hpp"
@@ -23,13 +22,7 @@
 namespace fuzzy {
 namespace {
 
-/// Shortest text that reads back as the same double, so a round trip keeps every bit.
-std::string format_number(double value) {
-    std::array<char, 64> buffer{};
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    if (result.ec != std::errc{}) return "nan";  // cannot happen: 64 chars always suffice
-    return {buffer.data(), result.ptr};
-}
+std::string format_number(double value) { return detail::shortest_text(value); }
 
 std::string format_numbers(std::span<const double> values) {
     std::string text;

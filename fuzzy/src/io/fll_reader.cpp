@@ -24,6 +24,7 @@
 #include "fuzzy/norm.hpp"
 #include "fuzzy/term.hpp"
 #include "io/fuzzylite_names.hpp"
+#include "io/fuzzylite_parameters.hpp"
 #include "io/text_file.hpp"
 
 namespace fuzzy {
@@ -577,42 +578,13 @@ private:
             values.push_back(number(raw.line, raw.parameters[p], "parameter " + std::to_string(p + 1) + " of " + raw.type.text));
         }
         const std::size_t first_column = raw.parameters.empty() ? raw.type.column : raw.parameters[0].column;
-        double height = 1.0;
-        const std::string name(fuzzylite->name);
-        if (name == "Constant") {
-            if (values.size() != 1) {
-                fail(raw.line, first_column, "Constant expects one value (fuzzylite's Constant has no height), got " +
-                                                 std::to_string(values.size()));
-            }
-        } else if (name == "Linear") {
-            // fuzzylite multiplies the first coefficients with the inputs in order and adds the
-            // last one as a constant only when there is one more than there are inputs; missing
-            // coefficients count as 0, which is what the padding below writes down.
-            if (values.size() > input_count + 1) {
-                fail(raw.line, raw.parameters[input_count + 1].column,
-                     "Linear expects at most " + std::to_string(input_count + 1) +
-                         " coefficients (one per input, then a constant), got " + std::to_string(values.size()));
-            }
-            if (values.size() <= input_count) {
-                values.resize(input_count, 0.0);
-                values.push_back(0.0);
-            }
-        } else if (name == "Discrete") {
-            if (values.size() % 2 == 1) {
-                height = values.back();
-                values.pop_back();
-            }
-        } else if (values.size() == fuzzylite->parameters + 1) {
-            height = values.back();
-            values.pop_back();
-        } else if (values.size() != fuzzylite->parameters) {
-            fail(raw.line, first_column,
-                 name + " expects " + std::to_string(fuzzylite->parameters) + " parameters (" +
-                     std::string(fuzzylite->meaning) + ") and an optional height, got " +
-                     std::to_string(values.size()));
+        const detail::FuzzyliteParameters split = detail::split_fuzzylite_parameters(*fuzzylite, values, input_count);
+        if (!split.error.empty()) {
+            fail(raw.line, split.error_parameter < raw.parameters.size() ? raw.parameters[split.error_parameter].column : first_column,
+                 split.error);
         }
         try {
-            return make_term(raw.type.text, values, height, input_count);
+            return make_term(raw.type.text, split.shape, split.height, input_count);
         } catch (const Error& error) {
             fail(raw.line, first_column, error.detail());
         }

@@ -2,18 +2,17 @@
 
 #include <array>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <set>
 #include <span>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 #include "fuzzy/defuzzifier.hpp"
 #include "fuzzy/error.hpp"
+#include "number_text.hpp"
 #include "fuzzy/rule.hpp"
 #include "fuzzy/term.hpp"
 #include "fuzzy/term/function.hpp"
@@ -27,17 +26,7 @@ namespace {
 // The format fuzzylite 6 reads (FllImporter); see /usr/share/doc/fuzzylite/examples/*.fll.
 constexpr std::string_view kIndent = "  ";
 
-/// Shortest text that parses back to exactly `value` (at most 17 significant digits), so
-/// fuzzylite evaluates the very same doubles; fuzzylite spells the non-finite ones
-/// nan, inf and -inf.
-std::string format_number(double value) {
-    if (std::isnan(value)) return "nan";
-    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-    std::array<char, 64> buffer{};
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    if (result.ec != std::errc{}) return "nan";  // cannot happen: 64 chars always suffice
-    return {buffer.data(), result.ptr};
-}
+std::string format_number(double value) { return detail::shortest_text(value); }
 
 std::string format_numbers(std::span<const double> values) {
     std::string text;

@@ -1,0 +1,12 @@
+#pragma once
+
+#include <string>
+
+namespace fuzzy::detail {
+
+/// The shortest text that parses back to exactly `value` (at most 17 significant digits), so
+/// that a written file holds the very doubles of the engine; non-finite values are spelled
+/// nan, inf and -inf, as fuzzylite and our readers read them.
+[[nodiscard]] std::string shortest_text(double value);
+
+}  // namespace fuzzy::detail
