@@ -11,13 +11,13 @@
 
 #include "fuzzy/defuzzifier.hpp"
 #include "fuzzy/error.hpp"
-#include "number_text.hpp"
 #include "fuzzy/io/fll_reader.hpp"
 #include "fuzzy/rule.hpp"
 #include "fuzzy/term.hpp"
 #include "fuzzy/term/function.hpp"
 #include "fuzzy/variable.hpp"
 #include "io/fuzzylite_rules.hpp"
+#include "number_text.hpp"
 
 namespace fuzzy {
 namespace {

@@ -455,7 +455,7 @@ private:
     /// WeightedAverage Automatic).
     enum class OutputKind { integrating, takagi_sugeno, tsukamoto };
 
-    /// The variable names the engine's identifiers: inputs then outputs, each in file order.
+    /// The variables' names as the engine's identifiers: inputs then outputs, each in file order.
     struct Names {
         std::vector<std::string> inputs, outputs;
     };

@@ -10,7 +10,6 @@
 
 #include "fuzzy/defuzzifier.hpp"
 #include "fuzzy/error.hpp"
-#include "number_text.hpp"
 #include "fuzzy/io/fis_reader.hpp"
 #include "fuzzy/io/fll_reader.hpp"
 #include "fuzzy/rule.hpp"
@@ -18,6 +17,7 @@
 #include "fuzzy/term/function.hpp"
 #include "fuzzy/variable.hpp"
 #include "io/fis_names.hpp"
+#include "number_text.hpp"
 
 namespace fuzzy {
 namespace {

@@ -12,13 +12,13 @@
 
 #include "fuzzy/defuzzifier.hpp"
 #include "fuzzy/error.hpp"
-#include "number_text.hpp"
 #include "fuzzy/rule.hpp"
 #include "fuzzy/term.hpp"
 #include "fuzzy/term/function.hpp"
 #include "fuzzy/variable.hpp"
 #include "io/fuzzylite_names.hpp"
 #include "io/fuzzylite_rules.hpp"
+#include "number_text.hpp"
 
 namespace fuzzy {
 namespace {
