@@ -22,8 +22,6 @@
 #include <sys/wait.h>
 #endif
 
-#include <sys/resource.h>
-
 #include "fuzzy/engine_definition.hpp"
 #include "fuzzy/error.hpp"
 #include "fuzzy/io/fld_reader.hpp"
@@ -31,13 +29,7 @@
 #include "fuzzy/io/json_loader.hpp"
 #include "fuzzy/rule.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define FUZZY_TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define FUZZY_TEST_ASAN 1
-#endif
-#endif
+#include "support/hostile_manifest.hpp"
 
 // The large inputs: 100 MB, but 25 MB under AddressSanitizer, whose shadow memory and quarantine
 // would take a few GB for several such tests running in parallel on a CI machine.
@@ -49,59 +41,18 @@ constexpr std::size_t kLargeBytes = 100'000'000;
 
 namespace {
 
-const std::filesystem::path kHostileDir = std::filesystem::path(FUZZY_TESTS_DIR) / "hostile";
-
 // Generous: the suite also runs under ASan + UBSan in a Debug build. A true hang is stopped by
 // ctest's --timeout; this bound catches inputs that are merely far too slow.
 constexpr double kFileSeconds = 10.0;
 constexpr double kLargeSeconds = 120.0;
 
-struct Case {
-    std::string file;
-    std::string kind;
-    std::string expected;
-};
+using fuzzy_test::kHostileDir;
+using fuzzy_test::manifest;
+using fuzzy_test::peak_rss_mb;
+using fuzzy_test::seconds_since;
+using Case = fuzzy_test::HostileCase;
 
-// "\xHH" in the manifest stands for one byte, so that invalid UTF-8 can be written down.
-std::string unescape(const std::string& text) {
-    std::string out;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        if (text[i] == '\\' && i + 3 < text.size() && text[i + 1] == 'x') {
-            out += static_cast<char>(std::stoi(text.substr(i + 2, 2), nullptr, 16));
-            i += 3;
-        } else {
-            out += text[i];
-        }
-    }
-    return out;
-}
-
-std::vector<Case> manifest(const std::string& kind_prefix) {
-    std::ifstream file(kHostileDir / "expected.tsv");
-    REQUIRE(file);
-    std::vector<Case> cases;
-    std::string line;
-    while (std::getline(file, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        const auto tab1 = line.find('\t');
-        const auto tab2 = line.find('\t', tab1 + 1);
-        REQUIRE(tab2 != std::string::npos);
-        Case c{line.substr(0, tab1), line.substr(tab1 + 1, tab2 - tab1 - 1), unescape(line.substr(tab2 + 1))};
-        if (c.kind.rfind(kind_prefix, 0) == 0) cases.push_back(std::move(c));
-    }
-    return cases;
-}
-
-std::string read_file(const std::filesystem::path& path) {
-    std::ifstream file(path, std::ios::binary);
-    std::ostringstream text;
-    text << file.rdbuf();
-    return text.str();
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+std::string read_file(const std::filesystem::path& path) { return fuzzy_test::read_bytes(path); }
 
 // Loads `json`; returns the error message, or "" when it loads (then also evaluates it on
 // hostile doubles: every output must be its default or a number, never a crash).
@@ -138,14 +89,6 @@ std::string load_fll_message(const std::string& fll, const std::string& name) {
     } catch (const fuzzy::Error& error) {
         return error.message();
     }
-}
-
-// Peak resident memory of this process so far, in MB (ctest runs each test case in a process
-// of its own, so this is the test's own peak).
-double peak_rss_mb() {
-    rusage usage{};
-    ::getrusage(RUSAGE_SELF, &usage);
-    return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
 // Text of a small valid engine whose description is `description_bytes` long.
@@ -192,6 +135,11 @@ TEST_CASE("every hostile rule file gives its documented outcome in bounded time"
             CHECK(message.rfind(c.file + ":", 0) == 0);
         }
     }
+#ifndef FUZZY_TEST_ASAN
+    // Every file is a few KB: a reader whose memory grows far past that on one of them is
+    // blowing up on it (not checked under AddressSanitizer, whose shadow memory dominates).
+    CHECK(peak_rss_mb() < fuzzy_test::kManifestPeakRssMb);
+#endif
 }
 
 TEST_CASE("every hostile FLL file gives its documented outcome in bounded time", "[hostile][fll]") {
@@ -211,12 +159,17 @@ TEST_CASE("every hostile FLL file gives its documented outcome in bounded time",
             CHECK(message.rfind(c.file + ":", 0) == 0);
         }
     }
+#ifndef FUZZY_TEST_ASAN
+    // Every file is a few KB: a reader whose memory grows far past that on one of them is
+    // blowing up on it (not checked under AddressSanitizer, whose shadow memory dominates).
+    CHECK(peak_rss_mb() < fuzzy_test::kManifestPeakRssMb);
+#endif
 }
 
 TEST_CASE("the hostile corpus: every file is listed with its outcome, and every listed file exists",
           "[hostile]") {
     std::vector<std::string> listed;
-    for (const std::string kind : {"engine", "scenario", "fld", "fll"}) {
+    for (const std::string kind : {"engine", "scenario", "fld", "fll", "fis", "fcl"}) {
         for (const Case& c : manifest(kind)) {
             CHECK(std::filesystem::is_regular_file(kHostileDir / c.file));
             CHECK_FALSE(c.expected.empty());
@@ -233,7 +186,7 @@ TEST_CASE("the hostile corpus: every file is listed with its outcome, and every 
     CHECK(std::adjacent_find(listed.begin(), listed.end()) == listed.end());  // no file twice
     CHECK(listed == present);
     // docs/reliability.md quotes this count.
-    CHECK(present.size() == 164);
+    CHECK(present.size() == 206);
 }
 
 TEST_CASE("every hostile FLD table gives its documented outcome", "[hostile][cli]") {
@@ -264,6 +217,10 @@ TEST_CASE("every hostile FLD table gives its documented outcome", "[hostile][cli
         std::filesystem::remove(out);
         std::filesystem::remove(err);
     }
+#ifndef FUZZY_TEST_ASAN
+    // Each table ran in a `fuzzy eval` process of its own (through the shell).
+    CHECK(fuzzy_test::peak_children_rss_mb() < fuzzy_test::kManifestPeakRssMb);
+#endif
 #else
     WARN("FUZZY_CLI_PATH is not defined for this test binary; the FLD cases are not run");
 #endif

@@ -152,6 +152,13 @@ struct RawRule {
     std::vector<std::pair<std::size_t, std::size_t>> positions;
 };
 
+std::string non_ascii(char byte) {
+    static constexpr std::string_view kHex = "0123456789ABCDEF";
+    const auto value = static_cast<unsigned char>(byte);
+    return std::string("unexpected byte 0x") + kHex[value >> 4U] + kHex[value & 15U] +
+           " (FCL names, keywords and numbers are ASCII; other text belongs in comments)";
+}
+
 class Lexer {
 public:
     Lexer(std::string_view text, std::string source) : text_(text), source_(std::move(source)) {}
@@ -169,6 +176,9 @@ public:
         const char c = text_[pos_];
         const char d = pos_ + 1 < text_.size() ? text_[pos_ + 1] : '\0';
         if (c == '\0') fail(line_, column_, "unexpected NUL character (is this a text file?)");
+        // Outside comments FCL is ASCII; a byte such as Latin-1's 0xE4 in 'd\xE4rk' would
+        // otherwise become a symbol token of its own, quoted raw in a puzzling "expected ':='".
+        if (static_cast<unsigned char>(c) >= 0x80) fail(line_, column_, non_ascii(c));
         const bool signed_start = (c == '+' || c == '-') && (is_digit(d) || d == '.' || is_word_start(d));
         if (is_word_start(c) || is_digit(c) || (c == '.' && is_digit(d)) || signed_start) {
             token.kind = Token::Kind::word;

@@ -18,9 +18,9 @@ namespace fuzzy {
 ///
 /// Throws `fuzzy::Error` whose source is `source`, whose location is "line:column" (or
 /// "line N" for a rule) and whose detail says what was expected. What FCL can express but this
-/// library cannot (a term type, norm or activation we lack, DEFAULT ... NC or LOCK : PREVIOUS,
-/// ENABLED : FALSE, an output used in an antecedent, Tsukamoto inference) is an error naming
-/// the place, never silently dropped.
+/// library cannot (a term type, norm or activation we lack, ENABLED : FALSE) is an error
+/// naming the place, never silently dropped. An output in an antecedent makes a chained engine,
+/// as in FLL (docs/formats.md). Outside comments the text must be ASCII.
 [[nodiscard]] EngineDefinition read_fcl(std::string_view text, std::string_view source = "<string>");
 
 /// Reads FCL text and builds the engine; every error names a line of the text.
