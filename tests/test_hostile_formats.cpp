@@ -1,6 +1,7 @@
 // Hostile inputs in the text formats of the other tools (docs/reliability.md): every FIS and FCL
 // file of tests/hostile/ listed in expected.tsv gives its documented outcome within a time and
-// memory bound. (The JSON, FLL and FLD cases are in test_hostile_inputs.cpp.)
+// memory bound, and a million-rule FLL, FCL and FIS text is refused with the rule limit's
+// message. (The JSON, FLL and FLD cases are in test_hostile_inputs.cpp.)
 
 #include <catch2/catch.hpp>
 
@@ -92,6 +93,137 @@ TEST_CASE("every hostile FCL file gives its documented outcome in bounded time",
     check_manifest(
         "fcl", [](const std::string& text, const std::string& source) { return fuzzy::load_fcl_from_string(text, source); },
         12);
+}
+
+// ---- a million rules -------------------------------------------------------------------------
+// Each reader counts rules as it reads them and stops at the first one over fuzzy::kMaxRules,
+// naming its line, so that a million-rule file costs a tenth of itself, not a million parsed rules.
+
+namespace {
+
+constexpr std::size_t kMillion = 1'000'000;
+
+std::string fll_with_rules(std::size_t rules) {
+    std::string text = R"(Engine: million
+InputVariable: x
+  range: 0 1
+  term: lo Ramp 1 0
+  term: hi Ramp 0 1
+OutputVariable: y
+  range: 0 1
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  term: small Triangle 0 0 1
+RuleBlock: rules
+  conjunction: Minimum
+  implication: Minimum
+  activation: General
+)";
+    for (std::size_t r = 0; r < rules; ++r) text += r % 2 ? "  rule: if x is hi then y is small\n" : "  rule: if x is lo then y is small\n";
+    return text;
+}
+
+std::string fcl_with_rules(std::size_t rules) {
+    std::string text = R"(FUNCTION_BLOCK million
+VAR_INPUT
+  x: REAL;
+END_VAR
+VAR_OUTPUT
+  y: REAL;
+END_VAR
+FUZZIFY x
+  RANGE := (0 .. 1);
+  TERM lo := Ramp 1 0;
+  TERM hi := Ramp 0 1;
+END_FUZZIFY
+DEFUZZIFY y
+  RANGE := (0 .. 1);
+  TERM small := Triangle 0 0 1;
+  METHOD : COG;
+  ACCU : MAX;
+END_DEFUZZIFY
+RULEBLOCK rules
+  AND : MIN;
+  ACT : MIN;
+)";
+    for (std::size_t r = 0; r < rules; ++r) {
+        text += "  RULE " + std::to_string(r + 1) + (r % 2 ? " : if x is hi then y is small;\n" : " : if x is lo then y is small;\n");
+    }
+    return text + "END_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
+}
+
+std::string fis_with_rules(std::size_t rules) {
+    std::string text = "[System]\nName='million'\nType='mamdani'\nNumInputs=1\nNumOutputs=1\nNumRules=" +
+                       std::to_string(rules) + R"(
+AndMethod='min'
+OrMethod='max'
+ImpMethod='min'
+AggMethod='max'
+DefuzzMethod='centroid'
+
+[Input1]
+Name='x'
+Range=[0 1]
+NumMFs=2
+MF1='lo':'trimf',[0 0 1]
+MF2='hi':'trimf',[0 1 1]
+
+[Output1]
+Name='y'
+Range=[0 1]
+NumMFs=1
+MF1='small':'trimf',[0 0 1]
+
+[Rules]
+)";
+    for (std::size_t r = 0; r < rules; ++r) text += r % 2 ? "2, 1 (1) : 1\n" : "1, 1 (1) : 1\n";
+    return text;
+}
+
+// The first line of `text` that is a rule (starts, after blanks, with `marker`), 1-based.
+std::size_t first_rule_line(const std::string& text, const std::string& marker) {
+    std::size_t line = 1;
+    for (std::size_t at = 0; at < text.size(); at = text.find('\n', at) + 1, ++line) {
+        const std::size_t start = text.find_first_not_of(' ', at);
+        if (text.compare(start, marker.size(), marker) == 0) return line;
+    }
+    return 0;
+}
+
+// `text` of a million rules is refused at rule kMaxRules + 1, and `text` of kMaxRules loads.
+void check_million(const Loader& load, const std::function<std::string(std::size_t)>& make, const std::string& marker,
+                   const std::string& source) {
+    const std::string text = make(kMillion);
+    const std::size_t over = first_rule_line(text, marker) + fuzzy::kMaxRules;  // the line of rule 100001
+    const auto start = std::chrono::steady_clock::now();
+    const std::string message = message_of(load, text, source);
+    CHECK_THAT(message, Catch::StartsWith(source + ":" + std::to_string(over) + ":"));
+    CHECK_THAT(message, Catch::EndsWith("an engine holds at most 100000 rules; this is rule 100001"));
+    WARN(source << " (" << text.size() / 1e6 << " MB, a million rules) refused in " << seconds_since(start)
+                << " s, peak RSS " << peak_rss_mb() << " MB");
+    // At the limit it loads: the reader refuses only what the engine would.
+    CHECK(load(make(fuzzy::kMaxRules), source).rule_count() == fuzzy::kMaxRules);
+#ifndef FUZZY_TEST_ASAN
+    // The million-rule text itself is up to 45 MB; the engine at the limit adds little.
+    CHECK(peak_rss_mb() < 1000.0);
+#endif
+}
+
+}  // namespace
+
+TEST_CASE("a million-rule FLL text is refused at its rule 100001", "[hostile][fll][large]") {
+    check_million([](const std::string& text, const std::string& source) { return fuzzy::load_fll_from_string(text, source); },
+                  fll_with_rules, "rule:", "million.fll");
+}
+
+TEST_CASE("a million-rule FCL text is refused at its rule 100001", "[hostile][fcl][large]") {
+    check_million([](const std::string& text, const std::string& source) { return fuzzy::load_fcl_from_string(text, source); },
+                  fcl_with_rules, "RULE ", "million.fcl");
+}
+
+TEST_CASE("a million-rule FIS text is refused at its rule 100001", "[hostile][fis][large]") {
+    check_million([](const std::string& text, const std::string& source) { return fuzzy::load_fis_from_string(text, source); },
+                  fis_with_rules, "1, 1 (1)", "million.fis");
 }
 
 // What the manifest only says loads: the name a non-UTF-8 FIS name becomes, and that FCL's

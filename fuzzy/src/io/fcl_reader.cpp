@@ -742,6 +742,7 @@ private:
             const Token item = lexer_.next();
             if (item.is("END_RULEBLOCK")) break;
             if (item.is("RULE")) {
+                if (++rules_read_ > kMaxRules) fail(item, detail::too_many_rules());
                 const Token label = lexer_.next();
                 if (label.kind != Token::Kind::word) fail(label, "expected a rule number after RULE, got " + label.shown());
                 expect_symbol(":", "after the rule number");
@@ -1095,6 +1096,7 @@ private:
     std::string name_;
     std::vector<RawVariable> variables_;
     std::vector<RawBlock> blocks_;
+    std::size_t rules_read_ = 0;  // in all blocks, against kMaxRules
     std::vector<std::pair<std::string, std::string>> locations_;
 };
 

@@ -367,6 +367,8 @@ private:
 
     /// "a1 a2 ..., c1 c2 ... (weight) : connection"
     void rule(std::size_t line_number, std::string_view line, std::size_t first) {
+        // Counted as read: Engine's own count would come after every rule, and by pointer.
+        if (rules_.size() == kMaxRules) fail(line_number, first + 1, detail::too_many_rules());
         RawRule raw;
         raw.where = {line_number, first + 1};
         const std::size_t comma = line.find(',', first);

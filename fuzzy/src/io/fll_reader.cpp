@@ -509,6 +509,7 @@ private:
             block.activation = activation(entry, tokens);
         } else if (key == "rule") {
             if (entry.value.empty()) fail(entry.line, entry.value_column, "expected a rule after 'rule:'");
+            if (++rules_read_ > kMaxRules) fail(entry.line, entry.value_column, detail::too_many_rules());
             block.rules.push_back({entry.line, entry.value_column, entry.value});
         } else {
             unknown_key(entry, "in RuleBlock",
@@ -873,6 +874,7 @@ private:
     std::string description_;
     std::vector<RawVariable> variables_;
     std::vector<RawBlock> blocks_;
+    std::size_t rules_read_ = 0;  // in all blocks, against kMaxRules
     std::vector<std::pair<std::string, std::string>> locations_;
 };
 

@@ -36,6 +36,11 @@ std::string read_text_file(const std::filesystem::path& path) {
     return text.str();
 }
 
+std::string too_many_rules() {
+    return "an engine holds at most " + std::to_string(kMaxRules) + " rules; this is rule " +
+           std::to_string(kMaxRules + 1);
+}
+
 Engine compile_with_locations(EngineDefinition definition, const SourceLocations& locations) {
     try {
         return Engine(std::move(definition));
