@@ -1,6 +1,7 @@
 // Fuzz target: Engine::evaluate() on arbitrary doubles. The first byte picks an engine (the
-// project's rule files, or a built-in one with every term type, hedge and defuzzifier); the
-// rest are raw IEEE-754 doubles, so NaN, infinities, denormals and huge values all occur.
+// project's rule files, or one of two built-in ones that between them use every term type,
+// hedge, defuzzifier and defuzzifier option); the rest are raw IEEE-754 doubles, so NaN,
+// infinities, denormals and huge values all occur.
 // Property: no crash, no sanitizer report, and every output is its default or, when the output
 // is locked or Mamdani (integrating over its range), within its range; the allocating
 // overload agrees with the fast path exactly, and explain() up to rounding.
@@ -19,8 +20,8 @@
 
 namespace {
 
-// Every term type, every hedge and defuzzifier, locked and unlocked ranges, NaN and finite
-// defaults, weights, and a mix of grid-able and general rule blocks.
+// The first ten membership terms, Constant and Linear, every hedge and defuzzifier, locked and
+// unlocked ranges, NaN and finite defaults, weights, and a mix of grid-able and general blocks.
 constexpr const char* kZoo = R"({
   "name": "zoo",
   "inputs": [
@@ -91,10 +92,87 @@ constexpr const char* kZoo = R"({
   ]
 })";
 
+// The other nine membership terms and Function (as a membership term, as a Takagi-Sugeno
+// consequent of the inputs, and as one reading an earlier output), Tsukamoto outputs,
+// lock_previous, a merging WeightedAverage, endpoint sampling, and cumulative consequent
+// hedging (a hedged consequent followed by another). Together with kZoo: all 21 term types.
+constexpr const char* kZoo2 = R"({
+  "name": "zoo2",
+  "consequent_hedging": "cumulative",
+  "inputs": [
+    {"name": "u", "range": [0, 1], "terms": [
+      {"name": "z", "type": "ZShape", "parameters": [0.2, 0.6]},
+      {"name": "s", "type": "SShape", "parameters": [0.4, 0.8], "height": 0.9},
+      {"name": "pi", "type": "PiShape", "parameters": [0.1, 0.3, 0.5, 0.9]},
+      {"name": "cc", "type": "Concave", "parameters": [0.5, 0.7]},
+      {"name": "cos", "type": "Cosine", "parameters": [0.5, 0.6]},
+      {"name": "sp", "type": "Spike", "parameters": [0.3, 0.4]},
+      {"name": "bin", "type": "Binary", "parameters": [0.5, 1]},
+      {"name": "sd", "type": "SigmoidDifference", "parameters": [0.25, 20, 30, 0.75]},
+      {"name": "spr", "type": "SigmoidProduct", "parameters": [0.25, 20, -30, 0.75]},
+      {"name": "fm", "type": "Function", "formula": "x * x"}
+    ]},
+    {"name": "v", "range": [-2, 2], "terms": [
+      {"name": "neg", "type": "Concave", "parameters": [0, -1]},
+      {"name": "pos", "type": "Binary", "parameters": [0, 1]}
+    ]}
+  ],
+  "outputs": [
+    {"name": "tsu", "range": [0, 1], "default": 0.5,
+     "defuzzifier": {"type": "WeightedAverage", "mode": "Tsukamoto"}, "terms": [
+      {"name": "up", "type": "SShape", "parameters": [0, 1]},
+      {"name": "down", "type": "ZShape", "parameters": [0, 1]},
+      {"name": "cv", "type": "Concave", "parameters": [0.6, 1]},
+      {"name": "rp", "type": "Ramp", "parameters": [1, 0]},
+      {"name": "sg", "type": "Sigmoid", "parameters": [0.5, -8]}
+    ]},
+    {"name": "tsum", "range": [-1, 1], "lock_range": true,
+     "defuzzifier": {"type": "WeightedSum", "mode": "Tsukamoto"}, "terms": [
+      {"name": "up", "type": "Concave", "parameters": [0, 1]}
+    ]},
+    {"name": "ts", "range": [-5, 5], "defuzzifier": {"type": "WeightedAverage", "merge": "Maximum"}, "terms": [
+      {"name": "f", "type": "Function", "formula": "u * v - 1"},
+      {"name": "k", "type": "Constant", "parameters": [2]},
+      {"name": "k2", "type": "Constant", "parameters": [2]}
+    ]},
+    {"name": "chained", "range": [-10, 10], "lock_previous": true, "default": 0,
+     "defuzzifier": {"type": "WeightedSum", "merge": "AlgebraicSum"}, "terms": [
+      {"name": "g", "type": "Function", "formula": "ts + tsu"}
+    ]},
+    {"name": "mam", "range": [0, 1], "lock_previous": true,
+     "defuzzifier": {"type": "Centroid", "resolution": 64, "sampling": "endpoints"}, "terms": [
+      {"name": "a", "type": "Cosine", "parameters": [0.3, 0.5]},
+      {"name": "b", "type": "PiShape", "parameters": [0.4, 0.6, 0.7, 1]},
+      {"name": "c", "type": "SigmoidProduct", "parameters": [0.5, 10, -10, 0.9]}
+    ]},
+    {"name": "bis", "range": [0, 1], "aggregation": "BoundedSum",
+     "defuzzifier": {"type": "Bisector", "resolution": 33, "sampling": "endpoints"}, "terms": [
+      {"name": "a", "type": "Spike", "parameters": [0.5, 0.5]},
+      {"name": "b", "type": "SigmoidDifference", "parameters": [0.2, 15, 15, 0.8]}
+    ]}
+  ],
+  "rule_blocks": [
+    {"name": "sugeno", "conjunction": "AlgebraicProduct", "disjunction": "Maximum", "rules": [
+      "if u is z and v is neg then tsu is up and ts is f and tsum is up",
+      "if u is s or v is pos then tsu is down and ts is k",
+      "if u is pi then tsu is cv and ts is k2 with 0.5",
+      "if u is very cc and v is not neg then tsu is rp and chained is g",
+      "if u is somewhat cos then tsu is sg and chained is g"
+    ]},
+    {"name": "mamdani", "conjunction": "Minimum", "disjunction": "Maximum", "implication": "Minimum", "rules": [
+      "if u is sp then mam is very a and bis is b",
+      "if u is bin and v is pos then mam is extremely b and bis is seldom a and mam is c",
+      "if (u is sd or u is spr) and v is any then bis is a",
+      "if u is fm then mam is somewhat c"
+    ]}
+  ]
+})";
+
 struct Engines {
     std::vector<fuzzy::Engine> engines;
     Engines() {
         engines.push_back(fuzzy::load_engine_from_string(kZoo, "zoo"));
+        engines.push_back(fuzzy::load_engine_from_string(kZoo2, "zoo2"));
         for (const char* name : {"track_keeping.json", "collision_avoidance.json", "collision_avoidance_paper.json"}) {
             engines.push_back(fuzzy::load_engine(std::string(FUZZY_RULES_DIR) + "/" + name));
         }
@@ -140,6 +218,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (bounded && !(value >= output.range.min - slack && value <= output.range.max + slack)) {
             fail(engine, o, value, "outside the output range");
         }
+    }
+
+    // The same inputs again in the same workspace give the same outputs: lock_previous keeps
+    // the previous value only when no rule fires, and then that value was the default already.
+    std::vector<double> twice(outputs.size(), 0.0);
+    engine.evaluate(inputs, twice, workspace);
+    for (std::size_t o = 0; o < outputs.size(); ++o) {
+        if (!same(twice[o], outputs[o])) fail(engine, o, twice[o], "a second evaluation in the same workspace differs");
     }
 
     // The convenience overload and explain() go the same way as the fast path.
