@@ -270,13 +270,14 @@ TEST_CASE("a table of a million cells is refused before its cells are read", "[h
 TEST_CASE("a table just under the rule limit loads and evaluates", "[hostile][io][large]") {
     // 17^4 = 83521 cells, the largest four-input square table under kMaxRules.
     constexpr int kTerms = 17;
-    static_assert(std::size_t{kTerms * kTerms} * (kTerms * kTerms) <= fuzzy::kMaxRules);
+    constexpr std::size_t kCells = std::size_t{kTerms} * kTerms * kTerms * kTerms;
+    static_assert(kCells <= fuzzy::kMaxRules);
     const std::string json = table_engine(kTerms);
     const auto start = std::chrono::steady_clock::now();
     const fuzzy::Engine engine = fuzzy::load_engine_from_string(json, "table");
     WARN(engine.rule_count() << "-cell table (" << json.size() / 1000000.0 << " MB): loaded in "
                              << seconds_since(start) << " s, peak RSS " << peak_rss_mb() << " MB");
-    CHECK(engine.rule_count() == std::size_t{kTerms * kTerms} * (kTerms * kTerms));
+    CHECK(engine.rule_count() == kCells);
     // Rule (a, b, c, d) = (1, 2, 3, 4) sits in row 1 * kTerms + 2, column 3 * kTerms + 4.
     const std::vector<double> outputs = engine.evaluate(std::vector<double>{1, 2, 3, 4});
     CHECK(outputs[0] == Approx(((1 * kTerms + 2) * (3 * kTerms + 4)) % 7));
