@@ -223,13 +223,20 @@ private:
         return text;
     }
 
+    /// What a value that should be a number was, for an error: a quoted string as it is, any
+    /// other text in quotes.
+    static std::string shown(std::string_view text) {
+        if (text.size() >= 2 && text.front() == '\'' && text.back() == '\'') return "the string " + std::string(text);
+        return "'" + std::string(text) + "'";
+    }
+
     double number(std::string_view text, Located where, std::string_view what) const {
         double value = 0.0;
         const char* begin = text.data();
         if (!text.empty() && text.front() == '+') ++begin;
         const auto [end, ec] = std::from_chars(begin, text.data() + text.size(), value);
         if (text.empty() || ec != std::errc{} || end != text.data() + text.size()) {
-            fail(where, "expected " + std::string(what) + ", got '" + std::string(text) + "'");
+            fail(where, "expected " + std::string(what) + ", got " + shown(text));
         }
         return value;
     }
@@ -238,7 +245,7 @@ private:
         std::size_t value = 0;
         const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
         if (text.empty() || ec != std::errc{} || end != text.data() + text.size()) {
-            fail(where, "expected a non-negative integer, got '" + std::string(text) + "'");
+            fail(where, "expected a non-negative integer, got " + shown(text));
         }
         return value;
     }
