@@ -298,7 +298,7 @@ private:
     std::string fuzzylite_code(const Proposition& proposition, const std::vector<Hedge>& hedges, const Rule& rule) const {
         std::string names;
         for (const Hedge& hedge : hedges) names += (names.empty() ? "" : " ") + std::string(hedge.name());
-        const std::string index = std::to_string(proposition.term + 1);
+        std::string index = std::to_string(proposition.term + 1);
         if (names.empty()) return index;
         if (names == "any") return "0.99";
         if (names == "seldom") return index + ".01";
