@@ -592,18 +592,12 @@ void Evaluation::merged_sums(std::size_t o, double& weighted_sum, double& weight
     weight_sum = 0.0;
     // The merged pairs are written from the back; `write` never falls below the run being
     // read, so nothing unread is overwritten.
-    std::size_t end = count;
     std::size_t write = count;
-    while (end > 0) {
-        std::size_t begin = end - 1;
-        double weight = pairs[begin].second;
-        while (begin > 0 && pairs[begin - 1].first == pairs[end - 1].first) {
-            --begin;
-            weight = output.merge(pairs[begin].second, weight);
-        }
-        pairs[--write] = {pairs[end - 1].first, weight};
-        end = begin;
-    }
+    fold_equal_values(
+        count, [pairs](std::size_t k) { return pairs[k].first; }, [pairs](std::size_t k) { return pairs[k].second; },
+        output.merge, [pairs, &write](std::size_t, std::size_t end, double weight) {
+            pairs[--write] = {pairs[end - 1].first, weight};
+        });
     for (std::size_t k = write; k < count; ++k) {
         weighted_sum += pairs[k].first * pairs[k].second;
         weight_sum += pairs[k].second;

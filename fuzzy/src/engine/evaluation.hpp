@@ -1,11 +1,30 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
 #include "engine/plan.hpp"
 
 namespace fuzzy {
+
+/// Octave's Sugeno aggregation (aggregate_output_sugeno) over `count` consequents sorted by
+/// their value z (stably): each run of equal z, from the last run to the first, has its
+/// weights folded from the right with `merge`; `run(begin, end, weight)` gets each run and its
+/// merged weight. Evaluation::merged_sums() and Engine::explain() both fold with this.
+template <class Z, class W, class Run>
+void fold_equal_values(std::size_t count, Z z, W w, Norm::Function merge, Run run) {
+    for (std::size_t end = count; end > 0;) {
+        std::size_t begin = end - 1;
+        double weight = w(begin);
+        while (begin > 0 && z(begin - 1) == z(end - 1)) {
+            --begin;
+            weight = merge(w(begin), weight);
+        }
+        run(begin, end, weight);
+        end = begin;
+    }
+}
 
 /// The steps of one evaluation over a plan and a workspace, shared by `Engine::evaluate()`
 /// and `Engine::explain()` so both compute the same numbers. Nothing here allocates.

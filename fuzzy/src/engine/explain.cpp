@@ -49,7 +49,7 @@ SetMoments moments(const ActivatedTerm& implied, Range range, const Defuzzifier*
 }
 
 /// An output that merges rules with equal z (Octave's Sugeno aggregation): each group of equal
-/// z counts once, with its weights merged by the s-norm as Evaluation::merged_sums() does;
+/// z counts once, with its weights merged by the s-norm (fold_equal_values(), as evaluation);
 /// the group's part of the output is shared among its rules in proportion to their weights,
 /// so that the shares still add up to the output.
 /// (A template so that it may take the engine's private plan types.)
@@ -62,19 +62,14 @@ void share_merged(const Output& output, std::vector<Member> members, Explanation
     };
     std::vector<Group> groups;
     double weight_sum = 0.0;
-    for (std::size_t end = members.size(); end > 0;) {
-        std::size_t begin = end - 1;
-        double weight = members[begin].degree;
-        double degrees = members[begin].degree;
-        while (begin > 0 && members[begin - 1].z == members[end - 1].z) {
-            --begin;
-            weight = output.merge(members[begin].degree, weight);
-            degrees += members[begin].degree;
-        }
-        groups.push_back({begin, end, weight, degrees});
-        weight_sum += weight;
-        end = begin;
-    }
+    fold_equal_values(
+        members.size(), [&](std::size_t k) { return members[k].z; }, [&](std::size_t k) { return members[k].degree; },
+        output.merge, [&](std::size_t begin, std::size_t end, double weight) {
+            double degrees = 0.0;
+            for (std::size_t k = begin; k < end; ++k) degrees += members[k].degree;
+            groups.push_back({begin, end, weight, degrees});
+            weight_sum += weight;
+        });
     for (const Group& group : groups) {
         const double part = output.weighted->combine(group.weight * members[group.begin].z, weight_sum);
         for (std::size_t k = group.begin; k < group.end; ++k) {
