@@ -33,7 +33,6 @@ constexpr double kEqualityTolerance = 1e-6;
 
 bool nearly_equal(double a, double b) noexcept { return a == b || std::abs(a - b) < kEqualityTolerance; }
 
-
 }  // namespace
 
 std::string_view to_string(Activation::Method method) noexcept {

@@ -16,4 +16,13 @@ std::string shortest_text(double value) {
     return {buffer.data(), result.ptr};
 }
 
+std::string shortest_texts(std::span<const double> values) {
+    std::string text;
+    for (const double value : values) {
+        if (!text.empty()) text += ' ';
+        text += shortest_text(value);
+    }
+    return text;
+}
+
 }  // namespace fuzzy::detail

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <string>
 
 namespace fuzzy::detail {
@@ -8,5 +9,8 @@ namespace fuzzy::detail {
 /// that a written file holds the very doubles of the engine; non-finite values are spelled
 /// nan, inf and -inf, as fuzzylite and our readers read them.
 [[nodiscard]] std::string shortest_text(double value);
+
+/// The values' shortest texts, separated by single spaces.
+[[nodiscard]] std::string shortest_texts(std::span<const double> values);
 
 }  // namespace fuzzy::detail

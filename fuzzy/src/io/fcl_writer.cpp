@@ -61,8 +61,6 @@ constexpr std::array<std::string_view, 20> kTerms = {
     "GaussianProduct", "Linear", "PiShape", "Ramp",   "Rectangle", "SShape",           "Sigmoid",
     "SigmoidDifference", "SigmoidProduct", "Spike", "Trapezoid", "Triangle", "ZShape"};
 
-std::string format_number(double value) { return detail::shortest_text(value); }
-
 template <std::size_t N>
 std::string keyword(const std::array<Keyword, N>& table, std::string_view ours, std::string_view what,
                     const std::string& source) {
@@ -106,17 +104,17 @@ void write_terms(std::string& out, const std::vector<NamedTerm>& terms, const st
         const std::vector<double> parameters = term.parameters();
         std::string text = "TERM " + named.name + " := ";
         if (type == "Constant") {
-            text += format_number(parameters.at(0));  // the standard's singleton
+            text += detail::shortest_text(parameters.at(0));  // the standard's singleton
         } else if (type == "Discrete" && term.height() == 1.0) {
             for (std::size_t i = 0; i + 1 < parameters.size(); i += 2) {
                 if (i > 0) text += ' ';
-                text += "(" + format_number(parameters[i]) + ", " + format_number(parameters[i + 1]) + ")";
+                text += "(" + detail::shortest_text(parameters[i]) + ", " + detail::shortest_text(parameters[i + 1]) + ")";
             }
         } else {
             text += type;
-            for (const double value : parameters) text += " " + format_number(value);
+            for (const double value : parameters) text += " " + detail::shortest_text(value);
             // Linear has no height: an extra number would be another coefficient.
-            if (!term.is_sugeno() && term.height() != 1.0) text += " " + format_number(term.height());
+            if (!term.is_sugeno() && term.height() != 1.0) text += " " + detail::shortest_text(term.height());
         }
         line(out, text + ";");
     }
@@ -161,7 +159,7 @@ std::string to_fcl(const Engine& engine) {
     for (const InputVariable& input : inputs) {
         out += "\nFUZZIFY " + input.name + "\n";
         if (!input.description.empty()) line(out, comment(input.description));
-        line(out, "RANGE := (" + format_number(input.range.min) + " .. " + format_number(input.range.max) + ");");
+        line(out, "RANGE := (" + detail::shortest_text(input.range.min) + " .. " + detail::shortest_text(input.range.max) + ");");
         write_terms(out, input.terms, source, input_names, output_names);
         // Not in fuzzylite 6's FCL (it rejects LOCK here), but dropping it would change the outputs.
         if (input.lock_range) line(out, "LOCK : RANGE;");
@@ -171,7 +169,7 @@ std::string to_fcl(const Engine& engine) {
     for (const OutputVariable& output : outputs) {
         out += "\nDEFUZZIFY " + output.name + "\n";
         if (!output.description.empty()) line(out, comment(output.description));
-        line(out, "RANGE := (" + format_number(output.range.min) + " .. " + format_number(output.range.max) + ");");
+        line(out, "RANGE := (" + detail::shortest_text(output.range.min) + " .. " + detail::shortest_text(output.range.max) + ");");
         write_terms(out, output.terms, source, input_names, output_names);
         if (!output.defuzzifier) throw Error(source, "", "cannot write output '" + output.name + "' as FCL: no defuzzifier");
         if (const auto* weighted = dynamic_cast<const WeightedDefuzzifier*>(output.defuzzifier.get());
@@ -187,7 +185,7 @@ std::string to_fcl(const Engine& engine) {
             line(out, "ACCU : " + keyword(kNorms, output.aggregation.name(), "aggregation", source) + ";");
         }
         // fuzzylite writes keep-the-previous-value as "| NC" after the default.
-        line(out, "DEFAULT := " + format_number(output.default_value) + (output.lock_previous ? " | NC;" : ";"));
+        line(out, "DEFAULT := " + detail::shortest_text(output.default_value) + (output.lock_previous ? " | NC;" : ";"));
         if (output.lock_range) line(out, "LOCK : RANGE;");
         out += "END_DEFUZZIFY\n";
     }

@@ -22,17 +22,6 @@
 namespace fuzzy {
 namespace {
 
-std::string format_number(double value) { return detail::shortest_text(value); }
-
-std::string format_numbers(std::span<const double> values) {
-    std::string text;
-    for (const double value : values) {
-        if (!text.empty()) text += ' ';
-        text += format_number(value);
-    }
-    return text;
-}
-
 class Writer {
 public:
     Writer(const Engine& engine, const FisOptions& reading)
@@ -209,13 +198,13 @@ private:
 
     void variable(std::string& out, const std::string& name, Range range, const std::vector<NamedTerm>& terms) const {
         out += "Name='" + name + "'\n";
-        out += "Range=[" + format_number(range.min) + " " + format_number(range.max) + "]\n";
+        out += "Range=[" + detail::shortest_text(range.min) + " " + detail::shortest_text(range.max) + "]\n";
         out += "NumMFs=" + std::to_string(terms.size()) + "\n";
         std::size_t index = 0;
         for (const NamedTerm& term : terms) {
             const Term& shape = *term.shape;
             if (!shape.is_sugeno() && shape.height() != 1.0) {
-                refuse("term '" + name + "." + term.name + "' with height " + format_number(shape.height()) +
+                refuse("term '" + name + "." + term.name + "' with height " + detail::shortest_text(shape.height()) +
                        " (FIS MFs have no height)");
             }
             out += "MF" + std::to_string(++index) + "='" + term.name + "':'";
@@ -233,7 +222,7 @@ private:
                             ? "; fuzzylite's dialect has '" + (function ? std::string("function") : extension.type) + "')"
                             : ")"));
             }
-            out += fis.type + "',[" + format_numbers(fis.parameters) + "]\n";
+            out += fis.type + "',[" + detail::shortest_texts(fis.parameters) + "]\n";
         }
     }
 
@@ -341,7 +330,7 @@ private:
         for (const std::string& each : antecedents) line += (line.empty() ? "" : " ") + each;
         line += ",";
         for (const std::string& each : consequents) line += " " + each;
-        line += " (" + format_number(rule.weight) + ") : ";
+        line += " (" + detail::shortest_text(rule.weight) + ") : ";
         line += connective == Expression::Kind::disjunction ? "2" : "1";
         return line;
     }

@@ -26,17 +26,6 @@ namespace {
 // The format fuzzylite 6 reads (FllImporter); see /usr/share/doc/fuzzylite/examples/*.fll.
 constexpr std::string_view kIndent = "  ";
 
-std::string format_number(double value) { return detail::shortest_text(value); }
-
-std::string format_numbers(std::span<const double> values) {
-    std::string text;
-    for (const double value : values) {
-        if (!text.empty()) text += ' ';
-        text.append(format_number(value));
-    }
-    return text;
-}
-
 /// "AlgebraicProduct", "algebraic_product" and "algebraic product" all become
 /// "algebraicproduct", so the mapping does not depend on how the library spells its names.
 std::string normalized(std::string_view name) {
@@ -144,11 +133,11 @@ void write_terms(std::string& out, const std::vector<NamedTerm>& terms, const st
         }
         value.append(" ").append(fuzzylite_name(term.type_name(), kTerms, "term type", source));
         const std::vector<double> parameters = term.parameters();
-        if (!parameters.empty()) value.append(" ").append(format_numbers(parameters));
+        if (!parameters.empty()) value.append(" ").append(detail::shortest_texts(parameters));
         // fuzzylite's Constant and Linear have no height: an extra number would be read as
         // another coefficient.
         if (!term.is_sugeno() && term.height() != 1.0) {
-            value.append(" ").append(format_number(term.height()));
+            value.append(" ").append(detail::shortest_text(term.height()));
         }
         property(out, "term", value);
     }
@@ -231,7 +220,7 @@ std::string to_fll(const Engine& engine) {
         section(out, "InputVariable", input.name);
         if (!input.description.empty()) property(out, "description", one_line(input.description));
         property(out, "enabled", "true");
-        property(out, "range", format_number(input.range.min) + ' ' + format_number(input.range.max));
+        property(out, "range", detail::shortest_text(input.range.min) + ' ' + detail::shortest_text(input.range.max));
         property(out, "lock-range", input.lock_range ? "true" : "false");
         write_terms(out, input.terms, source, input_names, output_names);
     }
@@ -240,7 +229,7 @@ std::string to_fll(const Engine& engine) {
         section(out, "OutputVariable", output.name);
         if (!output.description.empty()) property(out, "description", one_line(output.description));
         property(out, "enabled", "true");
-        property(out, "range", format_number(output.range.min) + ' ' + format_number(output.range.max));
+        property(out, "range", detail::shortest_text(output.range.min) + ' ' + detail::shortest_text(output.range.max));
         property(out, "lock-range", output.lock_range ? "true" : "false");
         // A Sugeno output has no fuzzy set to aggregate; fuzzylite expects "none" there.
         property(out, "aggregation",
@@ -249,7 +238,7 @@ std::string to_fll(const Engine& engine) {
                      : fuzzylite_name(output.aggregation.name(), kSNorms, "aggregation", source));
         property(out, "defuzzifier",
                  output.defuzzifier ? defuzzifier_line(*output.defuzzifier, source) : "none");
-        property(out, "default", format_number(output.default_value));
+        property(out, "default", detail::shortest_text(output.default_value));
         property(out, "lock-previous", output.lock_previous ? "true" : "false");
         write_terms(out, output.terms, source, input_names, output_names);
     }
