@@ -12,8 +12,11 @@
 #include <system_error>
 
 #include "fuzzy/io/fcl_reader.hpp"
+#include "fuzzy/io/fcl_writer.hpp"
 #include "fuzzy/io/fis_reader.hpp"
+#include "fuzzy/io/fis_writer.hpp"
 #include "fuzzy/io/fll_reader.hpp"
+#include "fuzzy/io/fll_writer.hpp"
 #include "fuzzy/io/json_loader.hpp"
 
 namespace fuzzy::cli {
@@ -103,6 +106,14 @@ Engine load_any(const std::string& path, const std::string& format) {
     }
     if (chosen == "fis-fuzzylite") return load_fis_from_string(text, source, fuzzylite_fis_options());
     return load_engine_from_string(text, source);
+}
+
+std::string write_any(const Engine& engine, const std::string& format) {
+    if (format == "fll") return to_fll(engine);
+    if (format == "fcl") return to_fcl(engine);
+    if (format == "fis") return to_fis(engine);
+    if (format == "fis-fuzzylite") return to_fis(engine, fuzzylite_fis_options());
+    return to_json(engine);
 }
 
 void add_format_option(CLI::App& command, std::string& format) {

@@ -76,6 +76,13 @@ inline const std::vector<std::string> kInputFormats{"json", "fll", "fcl", "fis",
 /// How "fis-fuzzylite" reads (and writes) FIS: fuzzylite's dialect, sampling as fuzzylite does.
 [[nodiscard]] FisOptions fuzzylite_fis_options();
 
+/// The formats `convert --to` and `export --to` write.
+inline const std::vector<std::string> kOutputFormats{"json", "fll", "fcl", "fis", "fis-fuzzylite"};
+
+/// The engine as text in `format` (one of kOutputFormats), whole, so that a writer's refusal
+/// never leaves a truncated file; the one place that dispatches on the output format.
+[[nodiscard]] std::string write_any(const Engine& engine, const std::string& format);
+
 /// Reads and compiles a rule file in either format (see input_format_of); the one place that
 /// dispatches on the format, so every subcommand reads the same files.
 [[nodiscard]] Engine load_any(const std::string& path, const std::string& format);

@@ -7,10 +7,6 @@
 
 #include "cli_common.hpp"
 #include "fuzzy/engine.hpp"
-#include "fuzzy/io/fcl_writer.hpp"
-#include "fuzzy/io/fis_writer.hpp"
-#include "fuzzy/io/fll_writer.hpp"
-#include "fuzzy/io/json_loader.hpp"
 
 namespace fuzzy::cli {
 namespace {
@@ -56,18 +52,12 @@ Command add_convert_command(CLI::App& parent) {
                         "Output format (default: by the output's extension); fis-fuzzylite: FIS in "
                         "fuzzylite's dialect, to be read with --format fis-fuzzylite")
         ->type_name("FORMAT")
-        ->check(CLI::IsMember({"json", "fll", "fcl", "fis", "fis-fuzzylite"}));
+        ->check(CLI::IsMember(kOutputFormats));
     return {command, [options] {
                 // Decided before reading, so a usage error never costs a parse.
                 const std::string to = output_format_of(*options);
                 const Engine engine = load_any(options->input_path, options->from);
-                // Built whole before writing so a failure never leaves a truncated file.
-                const std::string text = to == "fll"   ? to_fll(engine)
-                                         : to == "fcl" ? to_fcl(engine)
-                                         : to == "fis" ? to_fis(engine)
-                                         : to == "fis-fuzzylite" ? to_fis(engine, fuzzylite_fis_options())
-                                                       : to_json(engine);
-                write_output_file(text, options->output_path);
+                write_output_file(write_any(engine, to), options->output_path);
             }};
 }
 

@@ -9,10 +9,6 @@
 
 #include "cli_common.hpp"
 #include "fuzzy/engine.hpp"
-#include "fuzzy/io/fcl_writer.hpp"
-#include "fuzzy/io/fis_writer.hpp"
-#include "fuzzy/io/fll_writer.hpp"
-#include "fuzzy/io/json_loader.hpp"
 
 namespace fuzzy::cli {
 namespace {
@@ -35,19 +31,13 @@ Command add_export_command(CLI::App& parent) {
         ->required();
     command->add_option("--to", options->format, "Output format (default: fll)")
         ->type_name("FORMAT")
-        ->check(CLI::IsMember({"fll", "json", "fcl", "fis", "fis-fuzzylite"}));
+        ->check(CLI::IsMember(kOutputFormats));
     command->add_option("-o,--output", options->output_path, "Write to FILE instead of stdout")
         ->type_name("FILE");
     add_format_option(*command, options->input_format);
     return {command, [options] {
                 const Engine engine = load_any(options->engine_path, options->input_format);
-                // Build the whole text first so a failure never leaves a truncated file.
-                const std::string text = options->format == "json"  ? to_json(engine)
-                                         : options->format == "fcl" ? to_fcl(engine)
-                                         : options->format == "fis" ? to_fis(engine)
-                                         : options->format == "fis-fuzzylite" ? to_fis(engine, fuzzylite_fis_options())
-                                                                    : to_fll(engine);
-                write_output_file(text, options->output_path);
+                write_output_file(write_any(engine, options->format), options->output_path);
             }};
 }
 
