@@ -811,7 +811,7 @@ private:
                                             [&](const FuzzyliteTerm& t) { return t.name == raw.type_name; });
         const detail::FuzzyliteParameters split = detail::split_fuzzylite_parameters(*fuzzylite, values, input_count);
         if (!split.error.empty()) {
-            if (split.error_parameter < raw.parameters.size()) fail(raw.parameters[split.error_parameter], split.error);
+            if (split.error_parameter) fail(raw.parameters[*split.error_parameter], split.error);
             fail(raw.type.line, raw.first_column, split.error);
         }
         try {

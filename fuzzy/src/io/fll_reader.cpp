@@ -581,8 +581,7 @@ private:
         const std::size_t first_column = raw.parameters.empty() ? raw.type.column : raw.parameters[0].column;
         const detail::FuzzyliteParameters split = detail::split_fuzzylite_parameters(*fuzzylite, values, input_count);
         if (!split.error.empty()) {
-            fail(raw.line, split.error_parameter < raw.parameters.size() ? raw.parameters[split.error_parameter].column : first_column,
-                 split.error);
+            fail(raw.line, split.error_parameter ? raw.parameters[*split.error_parameter].column : first_column, split.error);
         }
         try {
             return make_term(raw.type.text, split.shape, split.height, input_count);

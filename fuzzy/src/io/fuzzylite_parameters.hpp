@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,8 +16,8 @@ struct FuzzyliteParameters {
     std::vector<double> shape;
     double height = 1.0;
     std::string error;
-    /// The parameter the error is about; `values.size()` and beyond: the list as a whole.
-    std::size_t error_parameter = 0;
+    /// The parameter the error is about; none: the list as a whole.
+    std::optional<std::size_t> error_parameter;
 };
 
 /// fuzzylite's rule: one extra last parameter is the height, except for a Constant (which has
@@ -27,11 +28,9 @@ inline FuzzyliteParameters split_fuzzylite_parameters(const FuzzyliteTerm& term,
                                                       std::size_t input_count) {
     FuzzyliteParameters result;
     const std::string name(term.name);
-    const std::size_t whole = values.size() + 1;
     if (name == "Constant") {
         if (values.size() != 1) {
             result.error = "Constant expects one value (fuzzylite's Constant has no height), got " + std::to_string(values.size());
-            result.error_parameter = whole;
         }
     } else if (name == "Linear") {
         if (values.size() > input_count + 1) {
@@ -53,7 +52,6 @@ inline FuzzyliteParameters split_fuzzylite_parameters(const FuzzyliteTerm& term,
     } else if (values.size() != term.parameters) {
         result.error = name + " expects " + std::to_string(term.parameters) + " parameters (" + std::string(term.meaning) +
                        ") and an optional height, got " + std::to_string(values.size());
-        result.error_parameter = whole;
     }
     result.shape = std::move(values);
     return result;
