@@ -176,6 +176,37 @@ TEST_CASE("a Sugeno inference shows each rule's value and weight and the crisp r
           Approx(fuzzy::test::panel_x_px(*aggregate[0], explanation.outputs[0])).margin(0.001));
 }
 
+TEST_CASE("the result row and the rule rows can be drawn apart, on the same columns", "[plot][inference]") {
+    const fuzzy::Engine engine = rule_file("collision_avoidance.json");
+    const std::vector<double> inputs{2.5, 0.1, 18.0, 9.0};
+    const fuzzy::Explanation explanation = engine.explain(inputs);
+    REQUIRE(explanation.fired.size() >= 8);
+    const std::string whole = fuzzy::plot::plot_inference(engine, inputs);
+    const std::string result = fuzzy::plot::plot_inference(engine, inputs, {.rule_rows = false});
+    const std::string rules = fuzzy::plot::plot_inference(engine, inputs, {.result_row = false});
+    const auto whole_root = parse_svg(whole);
+    const auto result_root = parse_svg(result);
+    const auto rules_root = parse_svg(rules);
+
+    CHECK(result_root->all("g", "rule-row").empty());
+    REQUIRE(result_root->all("g", "aggregate").size() == 1);
+    CHECK(result_root->all("line", "crisp").size() == 1);
+    CHECK(result_root->all("line", "crisp")[0]->attribute("data-value") ==
+          whole_root->all("line", "crisp")[0]->attribute("data-value"));
+    CHECK(result_root->all("line", "sugeno-value").size() == explanation.fired.size());
+
+    CHECK(rules_root->all("g", "rule-row").size() == explanation.fired.size());
+    CHECK(rules_root->all("g", "aggregate").empty());
+    CHECK(rules_root->all("line", "crisp").empty());
+    // Without the result row the axes go under the last rule row.
+    CHECK(contains(texts(*rules_root, "axis-label"), "d_obs (nm)"));
+    // Same columns: every header of the whole picture is in each part.
+    CHECK(texts(*result_root, "column-header") == texts(*whole_root, "column-header"));
+    CHECK(texts(*rules_root, "column-header") == texts(*whole_root, "column-header"));
+    // What the studio sends while a slider moves is a small part of the whole.
+    CHECK(result.size() * 5 < whole.size());
+}
+
 TEST_CASE("an inference where nothing fires says so and has no crisp marker", "[plot][inference]") {
     const fuzzy::Engine engine = fuzzy::load_engine_from_string(kEscapes);
     const auto root = parse_svg(fuzzy::plot::plot_inference(engine, std::vector<double>{std::nan("")}));

@@ -91,6 +91,8 @@ def test_malformed_requests_change_nothing(studio):
         ("/api/explain", b'{"inputs": "1,2,3,4"}'),
         ("/api/explain", b'{"inputs": [1, 2, "x", 4]}'),
         ("/api/explain", b'{}'),
+        ("/api/explain", b'{"inputs": [1, 0.2, 10, 20], "picture": "half"}'),
+        ("/api/explain", b'{"inputs": [1, 0.2, 10, 20], "picture": true}'),
         ("/api/compile", b'{"text": 5}'),
         ("/api/compile", b'{"text": "{}", "dry_run": "yes"}'),
         ("/api/surface", b'{"inputs": [1, 0.2, 10, 20], "x": "d_obs", "y": "d_obs", "output": "psi_ca"}'),
@@ -132,6 +134,22 @@ def test_numbers_are_the_librarys(studio, state):
         check(abs(shares - reply["outputs"][0]) < 1e-9 * max(1, abs(shares)), "the shares add up to the output")
         check("<svg" in reply["picture"][:300] and 'class="crisp"' in reply["picture"],
               "the rule viewer picture marks the crisp output")
+    # The picture in parts: the result row alone (sent while a slider moves), the rule rows
+    # alone, or none; the numbers are the same whichever is asked.
+    inputs = {"inputs": [2.5, 0.1, 18, 9]}
+    whole = request(studio, "POST", "/api/explain", inputs)[1]
+    parts = {kind: request(studio, "POST", "/api/explain", dict(inputs, picture=kind))[1]
+             for kind in ("result", "rules", "none")}
+    for kind, reply in parts.items():
+        check(reply["outputs"] == whole["outputs"] and reply["fired"] == whole["fired"],
+              "picture %s: the same outputs and fired rules" % kind)
+    rows = whole["picture"].count('class="rule-row"')
+    check(rows == len(whole["fired"]) >= 8, "the whole picture has a row per fired rule: %d" % rows)
+    check('class="crisp"' in parts["result"]["picture"] and 'class="rule-row"' not in parts["result"]["picture"],
+          "the result part has the crisp output and no rule row")
+    check(parts["rules"]["picture"].count('class="rule-row"') == rows and 'class="crisp"' not in parts["rules"]["picture"],
+          "the rules part has every rule row and no result row")
+    check("picture" not in parts["none"], "picture none: no picture")
     status, reply = request(studio, "POST", "/api/surface",
                             {"inputs": [1, 0.2, 10, 20], "x": "d_obs", "y": "theta", "output": "psi_ca", "grid": 12})
     check(status == 200 and reply["picture"].count('class="cell"') == 144, "the surface has grid x grid cells")

@@ -113,7 +113,17 @@ def test_slider_is_fuzzy_eval(page, studio):
     check(exact == expected, "the output's exact value %r is fuzzy eval's" % exact)
     fired = page.d.find_elements(By.CSS_SELECTOR, "#fired tr.fired-rule")
     check(len(fired) == 2 and all(".activation" for _ in fired), "the fired rules are listed: %d" % len(fired))
-    check(len(page.d.find_elements(By.CSS_SELECTOR, "#inference svg line.crisp")) >= 1, "the rule viewer marks the crisp output")
+    check(len(page.d.find_elements(By.CSS_SELECTOR, "#inference-result svg line.crisp")) >= 1, "the rule viewer marks the crisp output")
+    wait_rule_rows(page)
+    rows = page.d.find_elements(By.CSS_SELECTOR, "#inference-rules svg g.rule-row")
+    check(len(rows) == len(fired), "the rule rows follow: one per fired rule, %d" % len(rows))
+
+
+def wait_rule_rows(page):
+    """The rule rows are drawn for the inputs the sliders show, and not marked stale."""
+    page.wait(lambda: page.js("""const rules = document.getElementById('inference-rules');
+        return !rules.classList.contains('stale') && rules.dataset.inputs === JSON.stringify(window.studio.state.inputs)"""),
+              "the rule rows to follow the sliders")
 
 
 def set_inputs(page, values):
@@ -124,6 +134,10 @@ def set_inputs(page, values):
         page.wait_counter("explained", before, "the viewer at %s = %s" % (name, value))
 
 
+def fired_now(page):
+    return len(page.d.find_elements(By.CSS_SELECTOR, "#fired tr.fired-rule"))
+
+
 def measure_latency(page, count=100):
     """Slider event to updated picture, one event at a time, over d_obs's whole range, where
     two terms of every other input are met: 8 to 16 of the 210 rules fire."""
@@ -131,6 +145,7 @@ def measure_latency(page, count=100):
     fired = len(page.d.find_elements(By.CSS_SELECTOR, "#fired tr.fired-rule"))
     check(fired >= 8, "the latency is measured with many rules firing: %d" % fired)
     page.js("window.studio.latencies.length = 0")
+    rules_before = page.counter("rulesDrawn")
     page.d.set_script_timeout(120)
     page.d.execute_async_script("""
         const done = arguments[arguments.length - 1];
@@ -152,7 +167,39 @@ def measure_latency(page, count=100):
     print("latency slider event -> updated picture, %d events, 210 rules: median %.1f ms, p95 %.1f ms, max %.1f ms"
           % (len(latencies), median, p95, latencies[-1]))
     drawn = page.js("return window.studio.drawn.slice(-arguments[0])", count)
+    rules_drawn = page.counter("rulesDrawn") - rules_before
+    check(rules_drawn < count // 4, "the rule rows are not redrawn for every event while the slider moves: %d of %d"
+          % (rules_drawn, count))
+    wait_rule_rows(page)
+    check(len(page.d.find_elements(By.CSS_SELECTOR, "#inference-rules svg g.rule-row")) == fired_now(page),
+          "once the slider rests, the rule rows are those of the last input")
+    # Releasing the slider draws the rule rows at once: from the release to the frame.
+    release = page.d.execute_async_script("""
+        const done = arguments[arguments.length - 1];
+        const slider = document.querySelector('#sliders .slider[data-input="d_obs"] input[type=range]');
+        (async () => {
+          const times = [];
+          for (let k = 0; k < 20; k++) {
+            const explained = new Promise((resolve) => document.addEventListener('studio-explained', resolve, { once: true }));
+            slider.value = String(0.5 + 0.2 * k);
+            slider.dispatchEvent(new Event('input'));
+            await explained;
+            const rules = new Promise((resolve) => document.addEventListener('studio-rules', resolve, { once: true }));
+            const start = performance.now();
+            slider.dispatchEvent(new Event('change'));
+            await rules;
+            await new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+            times.push(performance.now() - start);
+          }
+          done(times);
+        })();""")
+    release.sort()
+    print("slider released -> rule rows drawn, %d releases: median %.1f ms, p95 %.1f ms, max %.1f ms"
+          % (len(release), statistics.median(release), release[int(round(0.95 * len(release))) - 1], release[-1]))
+    wait_rule_rows(page)
     return {"events": len(latencies), "median_ms": median, "p95_ms": p95, "max_ms": latencies[-1],
+            "release_to_rule_rows_ms": {"median": statistics.median(release), "p95": release[int(round(0.95 * len(release))) - 1],
+                                        "max": release[-1]},
             "fired_rules": [min(d[0] for d in drawn), max(d[0] for d in drawn)],
             "picture_bytes": [min(d[1] for d in drawn), max(d[1] for d in drawn)],
             "load_average": os.getloadavg()}

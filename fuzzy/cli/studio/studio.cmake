@@ -16,7 +16,7 @@ set(FUZZY_STUDIO_BUILT ON CACHE INTERNAL "fuzzy studio is part of the fuzzy tool
 
 # The page's files are compiled into the tool: an installed `fuzzy` serves them with nothing
 # to find at run time, and no other file can be served by mistake.
-set(FUZZY_STUDIO_WEB_FILES index.html studio.css studio.js)
+set(FUZZY_STUDIO_WEB_FILES index.html studio.css common.js edits.js viewer.js variables.js rules_surface.js studio.js)
 list(TRANSFORM FUZZY_STUDIO_WEB_FILES PREPEND "${FUZZY_STUDIO_DIR}/web/" OUTPUT_VARIABLE FUZZY_STUDIO_WEB_PATHS)
 list(JOIN FUZZY_STUDIO_WEB_FILES "|" FUZZY_STUDIO_WEB_NAMES)
 set(FUZZY_STUDIO_ASSETS_CPP "${CMAKE_CURRENT_BINARY_DIR}/studio_assets.cpp")

@@ -194,6 +194,10 @@ Reply Session::explain(const json& request) {
     if (!live_) return {409, {{"message", "no valid engine yet: fix the file's errors first"}}};
     const Engine& engine = *live_;
     const std::vector<double> inputs = numbers_field(request, "inputs", engine.inputs().size());
+    const std::string picture = request.contains("picture") ? string_field(request, "picture") : "all";
+    if (picture != "all" && picture != "result" && picture != "rules" && picture != "none") {
+        throw BadRequest("field 'picture' must be \"all\", \"result\", \"rules\" or \"none\"");
+    }
     const Explanation explanation = engine.explain(inputs);
     json fired = json::array();
     for (const FiredRule& rule : explanation.fired) {
@@ -205,8 +209,13 @@ Reply Session::explain(const json& request) {
         fired.push_back({{"block", rule.block}, {"rule", rule.rule}, {"text", rule.text},
                          {"activation", rule.activation}, {"contributions", std::move(contributions)}});
     }
-    return {200, {{"revision", revision_}, {"inputs_used", explanation.inputs}, {"outputs", explanation.outputs},
-                  {"fired", std::move(fired)}, {"picture", plot::plot_inference(engine, inputs)}}};
+    json reply = {{"revision", revision_}, {"inputs_used", explanation.inputs}, {"outputs", explanation.outputs},
+                  {"fired", std::move(fired)}};
+    if (picture != "none") {
+        reply["picture"] = plot::plot_inference(engine, inputs, {.rule_rows = picture != "result",
+                                                                 .result_row = picture != "rules"});
+    }
+    return {200, std::move(reply)};
 }
 
 Reply Session::surface(const json& request) {

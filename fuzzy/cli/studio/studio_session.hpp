@@ -38,8 +38,10 @@ public:
     /// library's error (ok: false) with its location. With dry_run: true only the verdict,
     /// and the live engine stays.
     [[nodiscard]] Reply compile(const nlohmann::json& request);
-    /// POST /api/explain {inputs: [...]}: outputs, fired rules (Engine::explain) and the rule
-    /// viewer picture (plot::plot_inference) of the live engine.
+    /// POST /api/explain {inputs: [...], picture?}: outputs, fired rules (Engine::explain) and the
+    /// rule viewer picture (plot::plot_inference) of the live engine. `picture` says which part:
+    /// "all" (the default), "result" (the result row alone), "rules" (the rule rows alone) or
+    /// "none" (the reply has no picture).
     [[nodiscard]] Reply explain(const nlohmann::json& request);
     /// POST /api/surface {output, x, y, inputs: [...], grid?}: plot::plot_surface.
     [[nodiscard]] Reply surface(const nlohmann::json& request);

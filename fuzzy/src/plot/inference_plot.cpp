@@ -106,7 +106,7 @@ void sugeno_bar(SvgWriter& svg, const Column& column, const Scale& y, double val
 
 }  // namespace
 
-std::string plot_inference(const Engine& engine, std::span<const double> inputs) {
+std::string plot_inference(const Engine& engine, std::span<const double> inputs, const InferenceOptions& options) {
     require_input_count(engine, inputs.size());
     const Explanation explanation = engine.explain(inputs);
     const std::vector<double>& used = explanation.inputs.size() == inputs.size()
@@ -145,15 +145,18 @@ std::string plot_inference(const Engine& engine, std::span<const double> inputs)
         left += kPanelWidth + kColumnGap;
     }
 
-    const std::size_t shown = std::min(explanation.fired.size(), kMaxRows);
+    const std::size_t shown = options.rule_rows ? std::min(explanation.fired.size(), kMaxRows) : 0;
     const double width = left + kWeightColumn;
-    const double aggregate_top = kTop + static_cast<double>(shown) * (kPanelHeight + kRowGap) + kRowGap;
-    const double height = aggregate_top + kPanelHeight + 60;
+    const double rows_bottom = kTop + static_cast<double>(shown) * (kPanelHeight + kRowGap);
+    const double aggregate_top = rows_bottom + kRowGap;
+    const double height = options.result_row ? aggregate_top + kPanelHeight + 60 : rows_bottom + 60;
 
     SvgWriter svg(width, height, "inference of " + engine.name());
+    const std::string rows_note = !options.rule_rows               ? ""
+                                  : shown < explanation.fired.size() ? " (first " + std::to_string(shown) + " shown)"
+                                                                     : "";
     svg.text(kLeft, 18, "inference: " + std::to_string(explanation.fired.size()) + " of " +
-                            std::to_string(engine.rule_count()) + " rules fired" +
-                            (shown < explanation.fired.size() ? " (first " + std::to_string(shown) + " shown)" : ""),
+                            std::to_string(engine.rule_count()) + " rules fired" + rows_note,
              {{"class", "title"}, {"font-weight", "bold"}});
     for (const Column& column : columns) {
         svg.text((column.x.px_min + column.x.px_max) / 2, kTop - 10, column.header,
@@ -223,6 +226,13 @@ std::string plot_inference(const Engine& engine, std::span<const double> inputs)
         }
         svg.text(left + 4, top + kPanelHeight / 2 + 4, tick_label(fired.activation, 1e-9), {{"class", "weight"}});
         svg.close();
+    }
+
+    if (!options.result_row) {
+        if (shown > 0) {
+            for (const Column& column : columns) draw_x_axis(svg, column.x, rows_bottom - kRowGap, column.label, 3);
+        }
+        return svg.finish();
     }
 
     // The aggregate row.

@@ -44,6 +44,17 @@ struct SurfaceOptions {
                                        std::span<const double> fixed_inputs,
                                        const SurfaceOptions& options = {});
 
+/// Which parts of `plot_inference()`'s picture are drawn.
+struct InferenceOptions {
+    /// One row per fired rule (at most 60; the rest are counted in the title).
+    bool rule_rows = true;
+    /// The last row: each aggregated output with its crisp value. Without it, the rule rows
+    /// get the x axes. The studio draws this row alone while a slider moves: it is a few kB
+    /// where the rule rows of 16 fired rules are 60 kB, and the browser's layout and paint of
+    /// those was most of the time from a slider event to the picture.
+    bool result_row = true;
+};
+
 /// A rule viewer in the style of MATLAB's: one row per fired rule with, for each input the
 /// rule uses, its term's membership function (hedges applied), the input value marked and a
 /// `<line class="antecedent-degree" data-degree="...">` at the term's membership at the input
@@ -51,7 +62,9 @@ struct SurfaceOptions {
 /// the implied fuzzy set (Mamdani) or the crisp consequent value as a bar of the rule's weight
 /// (Sugeno); a last row shows each aggregated output with the crisp result marked by a
 /// `<line class="crisp">`. `inputs` holds one value per engine input, in input order.
-/// Throws `fuzzy::Error` when `inputs` has the wrong size.
-[[nodiscard]] std::string plot_inference(const Engine& engine, std::span<const double> inputs);
+/// `options` leaves out the rule rows or the result row; the columns (their ranges and
+/// headers) are the same either way. Throws `fuzzy::Error` when `inputs` has the wrong size.
+[[nodiscard]] std::string plot_inference(const Engine& engine, std::span<const double> inputs,
+                                         const InferenceOptions& options = {});
 
 }  // namespace fuzzy::plot
