@@ -39,7 +39,9 @@ py::list terms_list(const std::vector<fuzzy::NamedTerm>& terms) {
     return list;
 }
 
-py::dict input_dict(const fuzzy::InputVariable& v) {
+// The fields inputs and outputs have in common (the two types share no base).
+template <typename Variable>
+py::dict variable_dict(const Variable& v) {
     py::dict d;
     d["name"] = v.name;
     // A FIS file's own name ('LDL-Level') when `name` is its rule-language form; else "".
@@ -52,20 +54,14 @@ py::dict input_dict(const fuzzy::InputVariable& v) {
     return d;
 }
 
+py::dict input_dict(const fuzzy::InputVariable& v) { return variable_dict(v); }
+
 py::dict output_dict(const fuzzy::OutputVariable& v) {
-    py::dict d;
-    d["name"] = v.name;
-    // A FIS file's own name ('LDL-Level') when `name` is its rule-language form; else "".
-    d["original_name"] = v.original_name;
-    d["unit"] = v.unit;
-    d["description"] = v.description;
-    d["range"] = py::make_tuple(v.range.min, v.range.max);
-    d["lock_range"] = v.lock_range;
+    py::dict d = variable_dict(v);
     d["lock_previous"] = v.lock_previous;
     d["default_value"] = v.default_value;
     d["aggregation"] = std::string(v.aggregation.name());
     d["defuzzifier"] = v.defuzzifier ? std::string(v.defuzzifier->type_name()) : std::string();
-    d["terms"] = terms_list(v.terms);
     return d;
 }
 

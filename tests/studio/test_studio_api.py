@@ -266,6 +266,192 @@ def test_other_formats(fuzzy, rules, tests):
             check(status == 200 and studio.disk() == studio.original, "%s: a save without edits keeps the bytes" % fmt)
 
 
+USER_FLL = """# A heater, as a user wrote it: comments, aligned columns, numbers as typed.
+Engine: heater
+InputVariable: temp   # degrees Celsius
+  enabled: true
+  range: 0.000 40.000
+  term: cold   Triangle  0.000  0.000 20.000   # below 20 is cold
+  term: warm   Triangle 10.000 20.000 30.000
+  term: hot    Triangle 20.000 40.000 40.000
+OutputVariable: power
+  enabled: true
+  range: 0.000 100.000
+  aggregation: Maximum
+  defuzzifier: Centroid 200
+  default: nan
+  term: low    Triangle  0.000  0.000 50.000
+  term: high   Triangle 50.000 100.000 100.000
+RuleBlock: rules
+  enabled: true
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: Minimum
+  activation: General
+  rule: if temp is cold then power is high   # the only one that heats
+  rule: if temp is warm then power is low
+  rule: if temp is hot then power is low
+"""
+
+USER_FCL = """(* A heater, as a user wrote it *)
+FUNCTION_BLOCK heater
+
+VAR_INPUT
+  temp : REAL;   // degrees Celsius
+END_VAR
+
+VAR_OUTPUT
+  power : REAL;
+END_VAR
+
+FUZZIFY temp
+  RANGE := (0.000 .. 40.000);
+  TERM cold := Triangle 0.000 0.000 20.000;   // below 20 is cold
+  TERM warm := Triangle 10.000 20.000 30.000;
+  TERM hot  := Triangle 20.000 40.000 40.000;
+END_FUZZIFY
+
+DEFUZZIFY power
+  RANGE := (0.000 .. 100.000);
+  TERM low  := Triangle 0.000 0.000 50.000;
+  TERM high := Triangle 50.000 100.000 100.000;
+  METHOD : COG;
+  ACCU : MAX;
+  DEFAULT := nan;
+END_DEFUZZIFY
+
+RULEBLOCK rules
+  AND : MIN;
+  OR : MAX;
+  ACT : MIN;
+  RULE 1 : IF temp IS cold THEN power IS high;   (* the only one that heats *)
+  RULE 2 : IF temp IS warm THEN power IS low;
+  RULE 3 : IF temp IS hot THEN power IS low;
+END_RULEBLOCK
+
+END_FUNCTION_BLOCK
+"""
+
+USER_FIS = """% A heater, as a user wrote it
+[System]
+Name='heater'
+Type='mamdani'
+Version=2.0
+NumInputs=1
+NumOutputs=1
+NumRules=3
+AndMethod='min'
+OrMethod='max'
+ImpMethod='min'
+AggMethod='max'
+DefuzzMethod='centroid'
+
+[Input1]
+Name='temp'
+Range=[0 40]
+NumMFs=3
+MF1 = 'cold' : 'trimf', [0   0  20]
+MF2 = 'warm' : 'trimf', [10 20  30]
+MF3 = 'hot'  : 'trimf', [20 40  40]
+
+[Output1]
+Name='power'
+Range=[0 100]
+NumMFs=2
+MF1 = 'low'  : 'trimf', [0    0  50]
+MF2 = 'high' : 'trimf', [50 100 100]
+
+[Rules]
+1, 2 (1) : 1
+2, 1 (1) : 1
+3, 1 (1) : 1
+"""
+
+
+def changed_lines(before, after):
+    """(lines only in before, lines only in after), in order, from a line diff."""
+    import difflib
+    matcher = difflib.SequenceMatcher(a=before.splitlines(), b=after.splitlines(), autojunk=False)
+    removed, added = [], []
+    for tag, i1, i2, j1, j2 in matcher.get_opcodes():
+        if tag != "equal":
+            removed += before.splitlines()[i1:i2]
+            added += after.splitlines()[j1:j2]
+    return removed, added
+
+
+def test_edits_keep_the_users_text(fuzzy):
+    """A direct edit of an FLL, FCL or FIS file changes only what it is about in the user's own
+    text: the comments, the alignment and the numbers as typed stay (text_patch.cpp)."""
+    folder = tempfile.mkdtemp(prefix="fuzzy-studio-user-text-")
+    cases = [("fll", USER_FLL, "rule: if temp is cold then power is low"),
+             ("fcl", USER_FCL, "RULE 1 : IF temp IS cold THEN power IS high;"),
+             ("fis", USER_FIS, "1, 2 (1) : 1")]
+    for fmt, text, first_rule_line in cases:
+        path = os.path.join(folder, "heater." + fmt)
+        with open(path, "w") as f:
+            f.write(text)
+        with Studio(fuzzy, path) as studio:
+            status, state = request(studio, "GET", "/api/state")
+            check(status == 200 and state["compile"]["ok"], "%s: the user's file loads: %r" % (fmt, state.get("compile")))
+            # warm: 10 20 30 -> 10 22.5 30.
+            status, reply = request(studio, "POST", "/api/edit", {"text": text, "kind": "term", "io": "input",
+                                                                  "variable": 0, "term": 1, "parameters": [10, 22.5, 30]})
+            check(status == 200 and reply.get("ok") and reply.get("layout_kept") is True,
+                  "%s: a term edit is made in the user's text: %r" % (fmt, reply))
+            removed, added = changed_lines(text, reply["text"])
+            check(len(removed) == 1 and len(added) == 1, "%s: one line changed: %r %r" % (fmt, removed, added))
+            if len(removed) == 1 and len(added) == 1:
+                old_number = "20.000" if fmt != "fis" else "20"
+                check(added[0] == removed[0].replace(old_number, "22.5", 1),
+                      "%s: only the edited number changed, spacing kept: %r -> %r" % (fmt, removed[0], added[0]))
+            status, compiled = request(studio, "POST", "/api/compile", {"text": reply["text"], "dry_run": False})
+            check(compiled.get("ok") and compiled["model"]["inputs"][0]["terms"][1]["parameters"] == [10, 22.5, 30],
+                  "%s: the edited text reads back with the new parameters" % fmt)
+            for comment in ("as a user wrote it", "degrees Celsius", "below 20 is cold", "the only one that heats"):
+                if comment in text:
+                    check(comment in reply["text"], "%s: the comment %r is kept" % (fmt, comment))
+            # A rule's text: the rule's line changes, nothing else.
+            rule = "if temp is cold then power is low"
+            status, reply = request(studio, "POST", "/api/edit", {"text": text, "kind": "rule", "block": 0, "rule": 0,
+                                                                  "rule_text": rule})
+            check(status == 200 and reply.get("ok") and reply.get("layout_kept") is True,
+                  "%s: a rule edit is made in the user's text: %r" % (fmt, reply))
+            removed, added = changed_lines(text, reply["text"])
+            check(len(removed) == 1 and len(added) == 1 and first_rule_line.split(":")[0] in removed[0],
+                  "%s: the first rule's line changed, and only it: %r %r" % (fmt, removed, added))
+            # A new rule: one line, after the block's last rule.
+            status, reply = request(studio, "POST", "/api/edit", {"text": text, "kind": "add_rule", "block": 0,
+                                                                  "rule_text": "if temp is warm then power is high"})
+            check(status == 200 and reply.get("ok") and reply.get("layout_kept") is True,
+                  "%s: a new rule is added to the user's text: %r" % (fmt, reply))
+            removed, added = changed_lines(text, reply["text"])
+            if fmt == "fis":  # and the rule count of [System]
+                check(removed == ["NumRules=3"] and "NumRules=4" in added, "fis: NumRules follows: %r %r" % (removed, added))
+                removed, added = [], [a for a in added if a != "NumRules=4"]
+            check(not removed and len(added) == 1, "%s: one line added: %r %r" % (fmt, removed, added))
+            lines = reply["text"].splitlines()
+            if len(added) == 1:
+                at = lines.index(added[0])
+                check(lines[at - 1] == text.splitlines()[at - 1] and ("3" in lines[at - 1] or "hot" in lines[at - 1]),
+                      "%s: the new rule follows the last rule: %r" % (fmt, lines[at - 1]))
+            status, compiled = request(studio, "POST", "/api/compile", {"text": reply["text"], "dry_run": True})
+            check(compiled.get("ok"), "%s: the text with the new rule is valid" % fmt)
+    # Where the edited line cannot be found for certain, the writer's text is given, and said.
+    split_term = USER_FCL.replace("TERM warm := Triangle 10.000 20.000 30.000;", "TERM warm :=\n    Triangle 10.000 20.000 30.000;")
+    path = os.path.join(folder, "split.fcl")
+    with open(path, "w") as f:
+        f.write(split_term)
+    with Studio(fuzzy, path) as studio:
+        status, reply = request(studio, "POST", "/api/edit", {"text": split_term, "kind": "term", "io": "input",
+                                                              "variable": 0, "term": 1, "parameters": [10, 22.5, 30]})
+        check(status == 200 and reply.get("ok") and reply.get("layout_kept") is False,
+              "a term written over two lines: the writer's text, layout_kept false: %r" % reply.get("layout_kept"))
+        status, compiled = request(studio, "POST", "/api/compile", {"text": reply.get("text", ""), "dry_run": False})
+        check(compiled.get("ok") and compiled["model"]["inputs"][0]["terms"][1]["parameters"] == [10, 22.5, 30],
+              "... which reads back with the new parameters")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--fuzzy", required=True)
@@ -285,10 +471,17 @@ def main():
     with Studio(args.fuzzy, source) as studio:
         test_reload(studio)
     test_other_formats(args.fuzzy, args.rules, args.tests)
-    with Studio(args.fuzzy, source) as studio:
-        studio.process.send_signal(15)
-        code = studio.process.wait(timeout=10)
-        check(code == 0, "SIGTERM stops the studio cleanly, status %s" % code)
+    test_edits_keep_the_users_text(args.fuzzy)
+    # At once after the URL is printed, and again: a signal that came before the server was
+    # listening was lost once, and the studio ran on.
+    for attempt in range(6):
+        with Studio(args.fuzzy, source) as studio:
+            studio.process.send_signal(15 if attempt % 2 == 0 else 2)
+            try:
+                code = studio.process.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                code = "still running after 20 s"
+            check(code == 0, "SIGTERM or SIGINT stops the studio cleanly, status %s" % code)
     if failures:
         print("%d check(s) failed" % len(failures))
         return 1

@@ -30,6 +30,7 @@ target_sources(fuzzy_cli PRIVATE
   "${FUZZY_STUDIO_DIR}/studio_command.cpp"
   "${FUZZY_STUDIO_DIR}/studio_session.cpp"
   "${FUZZY_STUDIO_DIR}/atomic_file.cpp"
+  "${FUZZY_STUDIO_DIR}/text_patch.cpp"
   "${FUZZY_STUDIO_ASSETS_CPP}")
 target_include_directories(fuzzy_cli PRIVATE "${FUZZY_STUDIO_DIR}")
 target_link_libraries(fuzzy_cli PRIVATE PkgConfig::FUZZY_HTTPLIB nlohmann_json::nlohmann_json)

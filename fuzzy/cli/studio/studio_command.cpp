@@ -16,6 +16,8 @@
 #include <unistd.h>
 
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -173,12 +175,17 @@ public:
         std::cout << "fuzzy studio: serving " << options.path << " at " << url << " (Ctrl-C to stop)" << std::endl;
         if (!options.no_browser) open_browser(url);
 
-        std::thread watcher([&server, signals] {
+        std::atomic<bool> listen_returned{false};
+        std::thread watcher([&server, &listen_returned, signals] {
             int received = 0;
             sigwait(&signals, &received);
+            // cpp-httplib's stop() does nothing until listen_after_bind() has begun: a signal
+            // sent as soon as the URL is printed was lost that way, and the server ran on.
+            while (!listen_returned && !server.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
             server.stop();
         });
         const bool listened = server.listen_after_bind();
+        listen_returned = true;
         pthread_kill(watcher.native_handle(), SIGUSR1);  // wakes the watcher if the server stopped first
         watcher.join();
         if (!listened && server.is_running()) throw UsageError("the server stopped unexpectedly");

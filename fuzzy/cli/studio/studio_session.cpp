@@ -13,6 +13,7 @@
 #include "fuzzy/io/json_loader.hpp"
 #include "fuzzy/plot/svg.hpp"
 #include "fuzzy/term.hpp"
+#include "text_patch.hpp"
 
 namespace fuzzy::cli::studio {
 namespace {
@@ -293,10 +294,27 @@ Reply Session::edit(const json& request) {
             throw BadRequest("field 'kind' must be 'term', 'rule' or 'add_rule'");
         }
         const Engine engine(std::move(definition));
-        return {200, {{"ok", true}, {"text", write_any(engine, output_format())}}};
+        const std::string written = write_any(engine, output_format());
+        const std::optional<std::string> kept = in_place(text, written);
+        return {200, {{"ok", true}, {"text", kept ? *kept : written}, {"layout_kept", kept.has_value()}}};
     } catch (const Error& error) {
         return {200, failure(error)};
     }
+}
+
+std::optional<std::string> Session::in_place(const std::string& text, const std::string& written) const {
+    const std::string source = path_.string();
+    const std::string format = output_format();
+    try {
+        const std::string before = write_any(Engine(read_definition(text, source, input_format_)), format);
+        std::optional<std::string> patched = patch_in_place(text, before, written, format);
+        // Only a text that means the edited engine, as the writer sees it, is offered.
+        if (patched && write_any(Engine(read_definition(*patched, source, input_format_)), format) == written) {
+            return patched;
+        }
+    } catch (const Error&) {
+    }
+    return std::nullopt;
 }
 
 Reply Session::save(const json& request) {

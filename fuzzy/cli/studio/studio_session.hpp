@@ -60,6 +60,10 @@ public:
     [[nodiscard]] Reply reload();
 
 private:
+    /// An edit's `written` text (the library writer's, from the edited definition) applied to
+    /// the user's `text` in place (text_patch.hpp), if that reads back as the same engine.
+    [[nodiscard]] std::optional<std::string> in_place(const std::string& text, const std::string& written) const;
+
     [[nodiscard]] nlohmann::json compile_locked(const std::string& text);
     [[nodiscard]] std::string output_format() const;
 

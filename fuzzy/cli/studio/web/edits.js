@@ -76,12 +76,16 @@ const lineIndent = (text, at) => {
 };
 
 // ---------- edits: each gives a candidate text (or the library's refusal) ----------
-// JSON is edited in place, character by character; the other formats are rewritten by the
-// library's own writer from the edited definition (POST /api/edit).
+// JSON is edited in place, character by character; for the other formats the server applies
+// the edit to the definition and, where it can, to the user's own text (POST /api/edit,
+// text_patch.cpp); where it cannot, the text is the library writer's, and the page says so.
 async function candidate(edit) {
   if (state.format !== 'json') {
     const { status, data } = await api('edit', Object.assign({ text: state.text }, edit));
     if (status !== 200) return { ok: false, error: { message: data.message } };
+    if (data.ok && data.layout_kept === false) {
+      $('save-status').textContent = 'this edit rewrote the text with the library\'s writer: comments and layout are not kept (Undo restores them)';
+    }
     return data;
   }
   let text;
