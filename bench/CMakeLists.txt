@@ -38,7 +38,7 @@ else()
                  "building the benchmarks of our engine only")
 endif()
 
-# Issue 16: exact smooth centroids against fuzzylite's sampling, and the SIMD batch.
+# Issue 16: exact smooth centroids against fuzzylite's sampling.
 if(FUZZY_BENCH_FUZZYLITE_TARGET)
   add_executable(bench_exact bench_exact.cpp)
   target_link_libraries(bench_exact PRIVATE fuzzy::fuzzy benchmark::benchmark ${FUZZY_BENCH_FUZZYLITE_TARGET})
@@ -46,6 +46,12 @@ if(FUZZY_BENCH_FUZZYLITE_TARGET)
                              FUZZY_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   fuzzy_set_warnings(bench_exact)
 endif()
+
+# The SIMD batch beside the scalar row loop (issue 16): our engine only.
+add_executable(bench_batch bench_batch.cpp)
+target_link_libraries(bench_batch PRIVATE fuzzy::fuzzy benchmark::benchmark)
+target_compile_definitions(bench_batch PRIVATE FUZZY_BENCH_RULES_DIR="${FUZZY_SOURCE_RULES_DIR}")
+fuzzy_set_warnings(bench_batch)
 
 # mvff sweep throughput (issue 5, part 4): needs the marine layer.
 if(TARGET fuzzy::marine)

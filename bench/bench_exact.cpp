@@ -3,7 +3,7 @@
 //    bench/gaussian_mamdani_27.json. Ours exact (no resolution) against fuzzylite's Centroid
 //    at resolution 1000 and our own at 1000; before timing, the largest error of each against
 //    a 10^7-sample midpoint reference over 256 rows is printed to stderr.
-//  - The SIMD batch of the 210-rule Sugeno grid beside the scalar row loop, one thread.
+//  (The SIMD batch is bench/bench_batch.cpp.)
 
 #include <benchmark/benchmark.h>
 
@@ -196,44 +196,6 @@ BENCHMARK(BM_Mamdani<0, 2>)->Name("BM_TipCalculator/fuzzylite_1000");
 BENCHMARK(BM_Mamdani<1, 0>)->Name("BM_Gaussian27/ours_exact");
 BENCHMARK(BM_Mamdani<1, 1>)->Name("BM_Gaussian27/ours_1000");
 BENCHMARK(BM_Mamdani<1, 2>)->Name("BM_Gaussian27/fuzzylite_1000");
-
-// The batch: 100,000 rows per iteration, one thread. "simd" is evaluate_batch(); "scalar"
-// is the row loop evaluate_batch() ran before (one workspace, evaluate() per row).
-template <bool Simd>
-void BM_Batch(benchmark::State& state, const char* file) {
-    const fuzzy::Engine engine = fuzzy::load_engine(std::filesystem::path(FUZZY_BENCH_RULES_DIR) / file);
-    const std::size_t in = engine.inputs().size();
-    const std::size_t out = engine.outputs().size();
-    constexpr std::size_t kRows = 100'000;
-    std::vector<double> rows;
-    std::mt19937_64 rng(20240611);
-    for (std::size_t r = 0; r < kRows; ++r) {
-        for (const fuzzy::InputVariable& input : engine.inputs()) {
-            const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-            rows.push_back(input.range.min + u * (input.range.max - input.range.min));
-        }
-    }
-    std::vector<double> outputs(kRows * out);
-    fuzzy::Workspace workspace = engine.make_workspace();
-    for (auto _ : state) {
-        if constexpr (Simd) {
-            engine.evaluate_batch(rows, outputs, 1);
-        } else {
-            for (std::size_t r = 0; r < kRows; ++r) {
-                engine.evaluate(std::span<const double>(rows).subspan(r * in, in),
-                                std::span<double>(outputs).subspan(r * out, out), workspace);
-            }
-        }
-        benchmark::DoNotOptimize(outputs.data());
-    }
-    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kRows));
-}
-void BM_BatchSimd(benchmark::State& state, const char* file) { BM_Batch<true>(state, file); }
-void BM_BatchScalar(benchmark::State& state, const char* file) { BM_Batch<false>(state, file); }
-BENCHMARK_CAPTURE(BM_BatchSimd, collision210, "collision_avoidance.json")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_BatchScalar, collision210, "collision_avoidance.json")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_BatchSimd, track_keeping, "track_keeping.json")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_BatchScalar, track_keeping, "track_keeping.json")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -9,26 +9,48 @@
 
 namespace fuzzy::detail {
 
-/// The tables of a sole Sugeno grid (Plan::sole_sugeno_grid: paired, bucketed inputs, one
-/// Minimum grid block of at most 6 variables, a plain WeightedAverage output) laid out for
-/// evaluating several rows at once, one row per vector lane: every record field becomes an
-/// array that a gather can index. Built per evaluate_batch() call from the plan (a few
-/// thousand values); evaluation then reads only these and the plan's cell sums.
+/// The tables of a sole Sugeno grid (Plan::sole_sugeno_grid: paired inputs, one Minimum grid
+/// block of at most 6 variables, a plain WeightedAverage output) laid out for evaluating
+/// several rows at once, one row per vector lane. Built per evaluate_batch() call from the
+/// plan (a few hundred values); evaluation then reads only these and the plan's cell sums.
+///
+/// The layout avoids memory gathers wherever the tables are small (a gather of 8 lanes costs
+/// about as much as 8 loads):
+///  - the piece of x is counted, not searched: with breakpoints b_j strictly increasing,
+///    piece = #(b_j < x) + #(b_j <= x) is the scalar path's 2 * below + on_breakpoint
+///    (CompiledFuzzification::View::fuzzify), two compares per breakpoint against broadcast
+///    constants;
+///  - each per-piece field is a table of at most kPieceTable entries, read with in-register
+///    permutes (AVX-512: one vpermt2pd for 16 entries; narrower targets: one permute when the
+///    table fits a vector, else a gather);
+///  - a piece with no nonzero term (count 0) has all coefficients 0, so its degrees are
+///    exactly +0 and the grid adds nothing, as evaluate()'s early return does;
+///  - when every cell's weight is the same (all rules of weight 1 filling the grid, as the
+///    MVFF bases do) the weight sum multiplies that constant instead of gathering it.
+/// What remains gathered is the cell's weight * constant, one gather per visited cell.
 struct SimdSugenoGrid {
+    /// Entries per piece table; pieces beyond it are gathered.
+    static constexpr std::size_t kPieceTable = 16;
+    /// Breakpoints per input counted by compares; inputs with more leave the SIMD path.
+    static constexpr std::size_t kMaxBreakpoints = 64;
+
     struct Input {
-        double bucket_origin, bucket_scale, bucket_last, clamp_min, clamp_max, range_min, range_max;
-        std::int64_t bucket_begin, breakpoint_begin, piece_begin;
+        double clamp_min, clamp_max, range_min, range_max;
+        std::uint32_t breakpoint_begin, breakpoint_count;  // into breakpoints
+        std::uint32_t piece_begin, piece_count;  // into the piece tables; begin is a multiple of kPieceTable
     };
     std::size_t input_count = 0;  // the row width
     std::vector<Input> inputs;
-    std::vector<std::int64_t> grid_inputs;  // grid level k reads input grid_inputs[k]
-    std::vector<std::int64_t> bucket_starts;
-    std::vector<double> breakpoints;  // the plan's, +infinity sentinels included
-    // Per packed piece: its ends and both entries; offsets are term * the grid level's
-    // stride in doubles of cell_sums (0 for inputs outside the grid).
+    std::vector<std::uint32_t> grid_inputs;  // grid level k reads input grid_inputs[k]
+    std::vector<double> breakpoints;
+    // Per piece: its ends and both entries' coefficients; offsets are term * the grid level's
+    // stride in doubles of cell_sums (0 for inputs outside the grid). Each input's tables are
+    // padded with zeros to a multiple of kPieceTable, so that two vectors load them whole.
     std::vector<double> left, right, a0, a1, b0, b1, c0, c1;
-    std::vector<std::int64_t> offset0, offset1, count;
+    std::vector<std::int64_t> offset0, offset1;
     const double* cell_sums = nullptr;
+    bool uniform_weight = false;  // every cell_sums[2 c + 1] equals `weight`
+    double weight = 0.0;
     double default_value = 0.0;
 };
 
