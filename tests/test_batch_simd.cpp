@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -13,7 +14,10 @@
 
 // evaluate_batch() runs a sole Sugeno grid (the 210-rule MVFF base) several rows per vector
 // instruction (src/engine/batch_simd.cpp, Highway's runtime dispatch). It must give, bit for
-// bit, what evaluate() gives row by row.
+// bit, what evaluate() gives row by row: on the 210-rule base (AVX-512: the cube layout), and
+// on random grids that take the other layouts (gathered cells for unequal weights or terms
+// whose overlapping neighbours are not adjacent in the list, gathered piece tables beyond 16
+// pieces, 1 to 6 levels, more than four inputs, inputs with and without lock_range).
 
 namespace {
 
@@ -34,6 +38,8 @@ std::vector<double> random_rows(const fuzzy::Engine& engine, std::size_t rows, s
             const double span = range.max - range.min;
             double x = std::uniform_real_distribution<double>(range.min - 0.1 * span, range.max + 0.1 * span)(rng);
             switch (rng() % 64) {
+                case 7: x = range.min; break;
+                case 8: x = range.max; break;
                 case 0: x = std::numeric_limits<double>::quiet_NaN(); break;
                 case 1: x = std::numeric_limits<double>::infinity(); break;
                 case 2: x = -std::numeric_limits<double>::infinity(); break;
@@ -52,8 +58,8 @@ std::vector<double> random_rows(const fuzzy::Engine& engine, std::size_t rows, s
     return values;
 }
 
-void check_batch_bitwise(const fuzzy::Engine& engine, std::size_t rows) {
-    const std::vector<double> inputs = random_rows(engine, rows, 1616);
+void check_batch_bitwise(const fuzzy::Engine& engine, std::size_t rows, std::uint64_t seed = 1616) {
+    const std::vector<double> inputs = random_rows(engine, rows, seed);
     const std::size_t in = engine.inputs().size();
     const std::size_t out = engine.outputs().size();
     std::vector<double> batch(rows * out);
@@ -74,6 +80,7 @@ void check_batch_bitwise(const fuzzy::Engine& engine, std::size_t rows) {
             different += same_bits(one[o], batch[r * out + o]) ? 0 : 1;
         }
     }
+    INFO(engine.name());
     CHECK(different == 0);
     // Odd row counts (a tail shorter than a vector) and two threads.
     for (const std::size_t count : {std::size_t{1}, std::size_t{3}, std::size_t{13}}) {
@@ -86,9 +93,95 @@ void check_batch_bitwise(const fuzzy::Engine& engine, std::size_t rows) {
     }
 }
 
+std::string number(double x) {
+    std::ostringstream text;
+    text.precision(17);
+    text << x;
+    return text.str();
+}
+
+// A random sole Sugeno grid over `levels` inputs: each a Ruspini partition of 2 to 9 terms
+// (ramps at both ends, triangles between, at random knots), listed in order or shuffled (then
+// the two terms that overlap on a piece are not neighbours in the list); a rule for every
+// cell or most, of weight 1 or some of 0.5, with one of six constants.
+std::string random_grid(std::mt19937_64& rng, std::size_t levels, bool shuffled, bool sparse, bool weighted) {
+    std::vector<std::size_t> term_counts;
+    std::string inputs;
+    for (std::size_t i = 0; i < levels; ++i) {
+        const std::size_t count = 2 + rng() % 8;
+        term_counts.push_back(count);
+        const double lo = std::uniform_real_distribution<double>(-100, 0)(rng);
+        const double hi = lo + std::uniform_real_distribution<double>(1, 200)(rng);
+        std::vector<double> knots{lo, hi};
+        while (knots.size() < count) knots.push_back(std::uniform_real_distribution<double>(lo, hi)(rng));
+        std::sort(knots.begin(), knots.end());
+        std::vector<std::string> terms;
+        for (std::size_t t = 0; t < count; ++t) {
+            std::string shape;
+            if (t == 0) {
+                shape = R"("type": "Ramp", "parameters": [)" + number(knots[1]) + ", " + number(knots[0]) + "]";
+            } else if (t + 1 == count) {
+                shape = R"("type": "Ramp", "parameters": [)" + number(knots[t - 1]) + ", " + number(knots[t]) + "]";
+            } else {
+                shape = R"("type": "Triangle", "parameters": [)" + number(knots[t - 1]) + ", " + number(knots[t]) +
+                        ", " + number(knots[t + 1]) + "]";
+            }
+            terms.push_back(R"({"name": "t)" + std::to_string(t) + R"(", )" + shape + "}");
+        }
+        if (shuffled) std::shuffle(terms.begin(), terms.end(), rng);
+        std::string list;
+        for (const std::string& term : terms) list += (list.empty() ? "" : ", ") + term;
+        const double span = hi - lo;
+        inputs += std::string(i ? ", " : "") + R"({"name": "x)" + std::to_string(i) + R"(", "range": [)" +
+                  number(lo - (rng() % 2 ? 0.0 : 0.05 * span)) + ", " + number(hi) + R"(], "lock_range": )" +
+                  (rng() % 2 ? "true" : "false") + R"(, "terms": [)" + list + "]}";
+    }
+    std::string constants;
+    for (int c = 0; c < 6; ++c) {
+        constants += std::string(c ? ", " : "") + R"({"name": "c)" + std::to_string(c) +
+                     R"(", "type": "Constant", "parameters": [)" +
+                     number(std::uniform_real_distribution<double>(-90, 90)(rng)) + "]}";
+    }
+    std::size_t cells = 1;
+    for (const std::size_t count : term_counts) cells *= count;
+    std::string rules;
+    for (std::size_t cell = 0; cell < cells; ++cell) {
+        if (sparse && rng() % 5 == 0) continue;
+        std::string rule = "if ";
+        std::size_t rest = cell;
+        for (std::size_t i = 0; i < levels; ++i) {
+            rule += (i ? " and x" : "x") + std::to_string(i) + " is t" + std::to_string(rest % term_counts[i]);
+            rest /= term_counts[i];
+        }
+        rule += " then y is c" + std::to_string(rng() % 6) + (weighted && rng() % 3 == 0 ? " with 0.5" : "");
+        rules += (rules.empty() ? "\"" : ", \"") + rule + "\"";
+    }
+    return R"({"name": "grid_)" + std::to_string(levels) + (shuffled ? "_shuffled" : "") + (sparse ? "_sparse" : "") +
+           (weighted ? "_weighted" : "") + R"(", "inputs": [)" + inputs +
+           R"(], "outputs": [{"name": "y", "range": [-90, 90], "default": 0.25, "defuzzifier": "WeightedAverage", "terms": [)" +
+           constants + R"(]}], "rule_blocks": [{"conjunction": "Minimum", "rules": [)" + rules + "]}]}";
+}
+
 }  // namespace
 
 TEST_CASE("SIMD batch of the 210-rule Sugeno grid equals evaluate() bitwise on 10^6 rows", "[batch][simd]") {
     check_batch_bitwise(fuzzy::load_engine(kRules + "/collision_avoidance.json"), 1'000'000);
     check_batch_bitwise(fuzzy::load_engine(kRules + "/collision_avoidance_paper.json"), 100'000);
+}
+
+TEST_CASE("SIMD batch of random Sugeno grids equals evaluate() bitwise", "[batch][simd]") {
+    std::mt19937_64 rng(160016);
+    for (int k = 0; k < 48; ++k) {
+        // Every layout: 4 levels, in order, full and of weight 1 takes the cube layout.
+        const std::size_t levels = k < 16 ? 4 : 1 + rng() % 6;
+        const bool shuffled = k % 4 == 1;
+        const bool sparse = k % 4 == 2;
+        const bool weighted = k % 4 == 3;
+        const std::string json = random_grid(rng, levels, shuffled, sparse, weighted);
+        check_batch_bitwise(fuzzy::load_engine_from_string(json, "random grid"), 20'000, 1616 + k);
+    }
+}
+
+TEST_CASE("Batch of the 3-rule piecewise-linear Mamdani base equals evaluate() bitwise on 10^6 rows", "[batch][simd]") {
+    check_batch_bitwise(fuzzy::load_engine(kRules + "/track_keeping.json"), 1'000'000);
 }

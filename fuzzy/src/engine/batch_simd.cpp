@@ -84,8 +84,13 @@ HWY_INLINE void load_columns(const double* HWY_RESTRICT block, std::size_t width
     }
 }
 
-// The degrees of both entries of input `input`'s piece at x, as fuzzify_paired() computes them.
-HWY_INLINE Level fuzzify(const SimdSugenoGrid& grid, const SimdSugenoGrid::Input& input, V x) {
+// The degrees of both entries of input `input`'s piece at x, as fuzzify_paired() computes
+// them, and the piece's index in the input's tables.
+struct Fuzzified {
+    V degree0, degree1;
+    VI piece;
+};
+HWY_INLINE Fuzzified fuzzify(const SimdSugenoGrid& grid, const SimdSugenoGrid::Input& input, V x) {
     const D d;
     const DI di;
     const V zero = hn::Zero(d);
@@ -119,9 +124,114 @@ HWY_INLINE Level fuzzify(const SimdSugenoGrid& grid, const SimdSugenoGrid::Input
     const V degree1 = hn::Add(hn::Add(lookup(d, grid.c1.data() + at, size, piece),
                                       hn::Mul(lookup(d, grid.a1.data() + at, size, piece), to_right)),
                               hn::Mul(lookup(d, grid.b1.data() + at, size, piece), from_left));
-    return Level{degree0, degree1, lookup(di, grid.offset0.data() + at, size, piece),
-                 lookup(di, grid.offset1.data() + at, size, piece)};
+    return Fuzzified{degree0, degree1, piece};
 }
+
+// The outputs of one vector of rows from the sums, as evaluate() finishes a sole grid.
+HWY_INLINE void finish(const SimdSugenoGrid& grid, V weighted, V weights, double* HWY_RESTRICT out) {
+    const D d;
+    const V zero = hn::Zero(d);
+    // The workspace's sums start at 0 (0 + s turns a -0 into +0, as there).
+    weighted = hn::Add(zero, weighted);
+    weights = hn::Add(zero, weights);
+    V value = hn::IfThenElse(hn::Gt(weights, zero), hn::Div(weighted, weights),
+                             hn::Set(d, std::numeric_limits<double>::quiet_NaN()));
+    value = hn::IfThenElse(hn::IsNaN(value), hn::Set(d, grid.default_value), value);
+    hn::StoreU(value, d, out);
+}
+
+// Flags the rows of one vector that have a NaN input, for the caller to evaluate.
+template <class Mask>
+HWY_INLINE void flag_nan_rows(Mask nan_lanes, const double* block, std::size_t width, std::uint8_t* flags) {
+    const D d;
+    if (hn::AllFalse(d, nan_lanes)) [[likely]] return;
+    for (std::size_t lane = 0; lane < hn::Lanes(d); ++lane) {
+        for (std::size_t i = 0; i < width; ++i) {
+            if (std::isnan(block[lane * width + i])) flags[lane] = 1;
+        }
+    }
+}
+
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+// Rows r[0..7] of 8 doubles into columns c[0..7] (c[j] lane i = r[i] lane j).
+HWY_INLINE void transpose8x8(const __m512d* r, V* c) {
+    __m512d t[8], u[8];
+    for (int k = 0; k < 4; ++k) {
+        t[2 * k] = _mm512_unpacklo_pd(r[2 * k], r[2 * k + 1]);
+        t[2 * k + 1] = _mm512_unpackhi_pd(r[2 * k], r[2 * k + 1]);
+    }
+    // u[0..3]: rows 0-3, columns (0,4), (1,5), (2,6), (3,7) as 128-bit blocks; u[4..7] rows 4-7.
+    for (int h = 0; h < 2; ++h) {
+        u[4 * h + 0] = _mm512_shuffle_f64x2(t[4 * h + 0], t[4 * h + 2], 0x88);
+        u[4 * h + 1] = _mm512_shuffle_f64x2(t[4 * h + 1], t[4 * h + 3], 0x88);
+        u[4 * h + 2] = _mm512_shuffle_f64x2(t[4 * h + 0], t[4 * h + 2], 0xDD);
+        u[4 * h + 3] = _mm512_shuffle_f64x2(t[4 * h + 1], t[4 * h + 3], 0xDD);
+    }
+    for (int j = 0; j < 4; ++j) {
+        c[j] = V{_mm512_shuffle_f64x2(u[j], u[4 + j], 0x88)};
+        c[j + 4] = V{_mm512_shuffle_f64x2(u[j], u[4 + j], 0xDD)};
+    }
+}
+
+// The 4-level grid with cubes (SimdSugenoGrid::cubes), 8 rows per AVX-512 vector: the 16
+// cells of a row are two aligned loads from its cube, transposed to one vector per cell.
+void cube_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRICT inputs, double* HWY_RESTRICT outputs,
+                    std::size_t rows, std::uint8_t* HWY_RESTRICT scalar_rows) {
+    const D d;
+    const DI di;
+    constexpr std::size_t kLanes = 8;
+    const std::size_t width = grid.input_count;
+    const VI row_offsets = hn::Mul(hn::Iota(di, 0), hn::Set(di, static_cast<std::int64_t>(width)));
+    const V weight = hn::Set(d, grid.weight);
+    const double* HWY_RESTRICT cubes = grid.cubes.front().corner;
+    std::array<V, kMaxLoadedColumns> columns;
+    alignas(64) std::int64_t bases[kLanes];
+    std::size_t r = 0;
+    for (; r + kLanes <= rows; r += kLanes) {
+        const double* block = inputs + r * width;
+        if (width <= kMaxLoadedColumns) load_columns(block, width, columns.data());
+        const auto column = [&](std::size_t i) {
+            return width <= kMaxLoadedColumns ? columns[i] : hn::GatherIndex(d, block + i, row_offsets);
+        };
+        auto nan_lanes = hn::IsNaN(column(0));
+        for (std::size_t i = 1; i < width; ++i) nan_lanes = hn::Or(nan_lanes, hn::IsNaN(column(i)));
+        std::array<Fuzzified, 4> levels;
+        VI base = hn::Zero(di);
+        for (std::size_t k = 0; k < 4; ++k) {
+            const SimdSugenoGrid::Input& input = grid.inputs[grid.grid_inputs[k]];
+            levels[k] = fuzzify(grid, input, column(grid.grid_inputs[k]));
+            base = hn::Add(base, lookup(di, grid.cube_offset.data() + input.piece_begin, input.piece_count,
+                                        levels[k].piece));
+        }
+        hn::Store(base, di, bases);
+        __m512d low[kLanes], high[kLanes];
+        for (std::size_t lane = 0; lane < kLanes; ++lane) {
+            low[lane] = _mm512_load_pd(cubes + bases[lane]);
+            high[lane] = _mm512_load_pd(cubes + bases[lane] + 8);
+        }
+        std::array<V, 16> sums;
+        transpose8x8(low, sums.data());
+        transpose8x8(high, sums.data() + 8);
+        // pair_grid<4>: outer = levels 0 and 1, inner = levels 2 and 3, each in nested order.
+        const V outer[4] = {hn::Min(levels[0].degree0, levels[1].degree0), hn::Min(levels[0].degree0, levels[1].degree1),
+                            hn::Min(levels[0].degree1, levels[1].degree0), hn::Min(levels[0].degree1, levels[1].degree1)};
+        const V inner[4] = {hn::Min(levels[2].degree0, levels[3].degree0), hn::Min(levels[2].degree0, levels[3].degree1),
+                            hn::Min(levels[2].degree1, levels[3].degree0), hn::Min(levels[2].degree1, levels[3].degree1)};
+        V weighted = hn::Zero(d);
+        V weights = hn::Zero(d);
+        for (std::size_t i = 0; i < 4; ++i) {
+            for (std::size_t j = 0; j < 4; ++j) {
+                const V degree = hn::Min(outer[i], inner[j]);
+                weighted = hn::Add(weighted, hn::Mul(degree, sums[4 * i + j]));
+                weights = hn::Add(weights, hn::Mul(degree, weight));
+            }
+        }
+        finish(grid, weighted, weights, outputs + r);
+        flag_nan_rows(nan_lanes, block, width, scalar_rows + r);
+    }
+    for (; r < rows; ++r) scalar_rows[r] = 1;  // the tail: fewer rows than lanes
+}
+#endif
 
 template <bool kUniformWeight>
 void sugeno_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRICT inputs, double* HWY_RESTRICT outputs,
@@ -133,9 +243,7 @@ void sugeno_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRICT inp
     const std::size_t width = grid.input_count;
     const VI row_offsets = hn::Mul(hn::Iota(di, 0), hn::Set(di, static_cast<std::int64_t>(width)));
     const V zero = hn::Zero(d);
-    const V nan = hn::Set(d, std::numeric_limits<double>::quiet_NaN());
     const V weight = hn::Set(d, grid.weight);
-    const V default_value = hn::Set(d, grid.default_value);
     const double* HWY_RESTRICT sums = grid.cell_sums;
     std::array<Level, 6> levels;
     std::array<V, kMaxLoadedColumns> columns;
@@ -149,8 +257,11 @@ void sugeno_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRICT inp
         auto nan_lanes = hn::IsNaN(column(0));
         for (std::size_t i = 1; i < width; ++i) nan_lanes = hn::Or(nan_lanes, hn::IsNaN(column(i)));
         for (std::size_t k = 0; k < dims; ++k) {
-            const std::size_t i = grid.grid_inputs[k];
-            levels[k] = fuzzify(grid, grid.inputs[i], column(i));
+            const SimdSugenoGrid::Input& input = grid.inputs[grid.grid_inputs[k]];
+            const Fuzzified f = fuzzify(grid, input, column(grid.grid_inputs[k]));
+            levels[k] = Level{f.degree0, f.degree1,
+                              lookup(di, grid.offset0.data() + input.piece_begin, input.piece_count, f.piece),
+                              lookup(di, grid.offset1.data() + input.piece_begin, input.piece_count, f.piece)};
         }
         // pair_grid(): both halves expanded, then every (outer, inner) cell in order.
         const std::size_t outer = dims / 2;
@@ -178,26 +289,20 @@ void sugeno_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRICT inp
                 }
             }
         }
-        // The workspace's sums start at 0 (0 + s turns a -0 into +0, as there).
-        weighted = hn::Add(zero, weighted);
-        weights = hn::Add(zero, weights);
-        V value = hn::IfThenElse(hn::Gt(weights, zero), hn::Div(weighted, weights), nan);
-        value = hn::IfThenElse(hn::IsNaN(value), default_value, value);
-        hn::StoreU(value, d, outputs + r);
-        // Lanes with a NaN input are the caller's: flag them (their output is overwritten).
-        if (!hn::AllFalse(d, nan_lanes)) [[unlikely]] {
-            for (std::size_t lane = 0; lane < lanes; ++lane) {
-                for (std::size_t i = 0; i < width; ++i) {
-                    if (std::isnan(block[lane * width + i])) scalar_rows[r + lane] = 1;
-                }
-            }
-        }
+        finish(grid, weighted, weights, outputs + r);
+        flag_nan_rows(nan_lanes, block, width, scalar_rows + r);
     }
     for (; r < rows; ++r) scalar_rows[r] = 1;  // the tail: fewer rows than lanes
 }
 
 void SugenoGridRows(const SimdSugenoGrid& grid, const double* inputs, double* outputs, std::size_t rows,
                     std::uint8_t* scalar_rows) {
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+    if (!grid.cubes.empty()) {
+        cube_grid_rows(grid, inputs, outputs, rows, scalar_rows);
+        return;
+    }
+#endif
     if (grid.uniform_weight) {
         sugeno_grid_rows<true>(grid, inputs, outputs, rows, scalar_rows);
     } else {

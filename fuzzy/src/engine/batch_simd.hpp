@@ -27,7 +27,8 @@ namespace fuzzy::detail {
 ///    exactly +0 and the grid adds nothing, as evaluate()'s early return does;
 ///  - when every cell's weight is the same (all rules of weight 1 filling the grid, as the
 ///    MVFF bases do) the weight sum multiplies that constant instead of gathering it.
-/// What remains gathered is the cell's weight * constant, one gather per visited cell.
+/// What remains is the cell's weight * constant, one gather per visited cell; or, for a
+/// 4-level grid on AVX-512 (the 210-rule base), none: see `cubes`.
 struct SimdSugenoGrid {
     /// Entries per piece table; pieces beyond it are gathered.
     static constexpr std::size_t kPieceTable = 16;
@@ -49,6 +50,19 @@ struct SimdSugenoGrid {
     std::vector<double> left, right, a0, a1, b0, b1, c0, c1;
     std::vector<std::int64_t> offset0, offset1;
     const double* cell_sums = nullptr;
+    /// The cube layout, when every level's two terms are neighbours (term[1] = term[0] + 1
+    /// wherever both are nonzero), the weights uniform and the grid 4 levels deep: for each
+    /// cell c, the weight * constant of the 16 cells a row whose first terms make c visits,
+    /// in visit order (level 0 the most significant bit), 0 where a neighbour lies beyond the
+    /// grid. A row then reads two aligned vectors instead of 16 gathered lanes; 8 rows are
+    /// transposed in registers. A level with one nonzero term has degree +0 on its second
+    /// slot, so which cell that slot reads changes only the sign of zero terms of the sum,
+    /// which 0 + sum (as the workspace starts) erases: bitwise the scalar result.
+    struct alignas(64) Cube {
+        double corner[16];
+    };
+    std::vector<Cube> cubes;  // empty: gathers
+    std::vector<std::int64_t> cube_offset;  // per piece: term[0] * cell stride * 16 (doubles)
     bool uniform_weight = false;  // every cell_sums[2 c + 1] equals `weight`
     double weight = 0.0;
     double default_value = 0.0;

@@ -1,9 +1,49 @@
+#include <array>
 #include <cstring>
 #include <limits>
 
 #include "engine/batch_simd.hpp"
 
 namespace fuzzy::detail {
+namespace {
+
+// SimdSugenoGrid::cubes of a 4-level grid (the caller checked the conditions).
+void add_cubes(const Engine::Plan& plan, SimdSugenoGrid& grid) {
+    const Engine::Plan::Grid& g = *plan.blocks[0].grid;
+    std::array<std::size_t, 4> terms{}, strides{};
+    std::size_t cells = 1;
+    for (std::size_t k = 0; k < 4; ++k) {
+        const Engine::Plan::Input& input = plan.inputs[g.variables[k]];
+        terms[k] = input.term_end - input.term_begin;
+        strides[k] = g.strides[k];
+        cells *= terms[k];
+    }
+    if (cells == 0 || 2 * cells != g.cell_sums.size() || cells > 4096) return;  // 4096 cubes: 512 KiB
+    grid.cubes.assign(g.cell_sums.size() / 2, SimdSugenoGrid::Cube{});
+    std::array<std::size_t, 4> t{};
+    for (t[0] = 0; t[0] < terms[0]; ++t[0]) {
+        for (t[1] = 0; t[1] < terms[1]; ++t[1]) {
+            for (t[2] = 0; t[2] < terms[2]; ++t[2]) {
+                for (t[3] = 0; t[3] < terms[3]; ++t[3]) {
+                    std::size_t base = 0;
+                    for (std::size_t k = 0; k < 4; ++k) base += t[k] * strides[k];
+                    for (std::size_t v = 0; v < 16; ++v) {
+                        std::size_t cell = 0;
+                        bool inside = true;
+                        for (std::size_t k = 0; k < 4; ++k) {
+                            const std::size_t term = t[k] + ((v >> (3 - k)) & 1U);
+                            inside = inside && term < terms[k];
+                            cell += term * strides[k];
+                        }
+                        grid.cubes[base].corner[v] = inside ? g.cell_sums[2 * cell] : 0.0;
+                    }
+                }
+            }
+        }
+    }
+}
+
+}  // namespace
 
 std::optional<SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& plan) {
     if (!plan.sole_sugeno_grid || plan.stateful || plan.blocks.size() != 1 || plan.outputs.size() != 1) return std::nullopt;
@@ -33,6 +73,7 @@ std::optional<SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& plan) {
         grid.grid_inputs.push_back(block.grid->variables[k]);
         stride_of[block.grid->variables[k]] = block.grid->sum_strides[k];
     }
+    bool neighbours = true;  // on every grid input, term[1] = term[0] + 1 where both are nonzero
     for (std::size_t i = 0; i < compiled.paired_inputs.size(); ++i) {
         const CompiledFuzzification::PairedInput& p = compiled.paired_inputs[i];
         const CompiledFuzzification::Input& input = compiled.inputs[i];
@@ -63,6 +104,9 @@ std::optional<SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& plan) {
             grid.c1.push_back(none ? 0.0 : piece.c[1]);
             grid.offset0.push_back(static_cast<std::int64_t>(piece.term[0]) * stride_of[i]);
             grid.offset1.push_back(static_cast<std::int64_t>(piece.term[1]) * stride_of[i]);
+            // stride_of counts doubles of cell_sums (2 per cell); a cube is 16 doubles.
+            grid.cube_offset.push_back(static_cast<std::int64_t>(piece.term[0]) * stride_of[i] * 8);
+            neighbours = neighbours && (piece.count < 2 || piece.term[1] == piece.term[0] + 1);
         }
         // Zero padding to the next multiple of the table size (never indexed).
         while (grid.left.size() % SimdSugenoGrid::kPieceTable != 0) {
@@ -72,8 +116,10 @@ std::optional<SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& plan) {
             }
             grid.offset0.push_back(0);
             grid.offset1.push_back(0);
+            grid.cube_offset.push_back(0);
         }
     }
+    if (neighbours && grid.uniform_weight && grid.grid_inputs.size() == 4) add_cubes(plan, grid);
     return grid;
 }
 
