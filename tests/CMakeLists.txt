@@ -14,6 +14,9 @@ target_link_libraries(fuzzy_tests PRIVATE Eigen3::Eigen)
 target_compile_definitions(fuzzy_tests PRIVATE
   FUZZY_RULES_DIR="${FUZZY_SOURCE_RULES_DIR}"
   FUZZY_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# test_batch_simd.cpp forces each of Highway's instruction sets in turn (its test hook).
+find_package(hwy REQUIRED)
+target_link_libraries(fuzzy_tests PRIVATE hwy::hwy)
 fuzzy_set_warnings(fuzzy_tests)
 catch_discover_tests(fuzzy_tests)
 # The hostile FLD files are fed to the real tool.

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <hwy/targets.h>
+
 #include "fuzzy/engine.hpp"
 #include "fuzzy/io/json_loader.hpp"
 
@@ -162,6 +164,19 @@ std::string random_grid(std::mt19937_64& rng, std::size_t levels, bool shuffled,
            constants + R"(]}], "rule_blocks": [{"conjunction": "Minimum", "rules": [)" + rules + "]}]}";
 }
 
+void check_random_grids(int count, std::size_t rows) {
+    std::mt19937_64 rng(160016);
+    for (int k = 0; k < count; ++k) {
+        // Every layout: 4 levels, in order, full and of weight 1 takes the cube layout.
+        const std::size_t levels = k < 16 ? 4 : 1 + rng() % 6;
+        const bool shuffled = k % 4 == 1;
+        const bool sparse = k % 4 == 2;
+        const bool weighted = k % 4 == 3;
+        const std::string json = random_grid(rng, levels, shuffled, sparse, weighted);
+        check_batch_bitwise(fuzzy::load_engine_from_string(json, "random grid"), rows, 1616 + k);
+    }
+}
+
 }  // namespace
 
 TEST_CASE("SIMD batch of the 210-rule Sugeno grid equals evaluate() bitwise on 10^6 rows", "[batch][simd]") {
@@ -170,16 +185,19 @@ TEST_CASE("SIMD batch of the 210-rule Sugeno grid equals evaluate() bitwise on 1
 }
 
 TEST_CASE("SIMD batch of random Sugeno grids equals evaluate() bitwise", "[batch][simd]") {
-    std::mt19937_64 rng(160016);
-    for (int k = 0; k < 48; ++k) {
-        // Every layout: 4 levels, in order, full and of weight 1 takes the cube layout.
-        const std::size_t levels = k < 16 ? 4 : 1 + rng() % 6;
-        const bool shuffled = k % 4 == 1;
-        const bool sparse = k % 4 == 2;
-        const bool weighted = k % 4 == 3;
-        const std::string json = random_grid(rng, levels, shuffled, sparse, weighted);
-        check_batch_bitwise(fuzzy::load_engine_from_string(json, "random grid"), 20'000, 1616 + k);
+    check_random_grids(48, 20'000);
+}
+
+TEST_CASE("SIMD batch equals evaluate() bitwise on every instruction set this CPU runs", "[batch][simd]") {
+    // The dispatch picks the best target; each other one (AVX2, SSE4, ... : other layouts,
+    // other table lookups) is forced in turn through Highway's test hook.
+    for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
+        hwy::SetSupportedTargetsForTest(target);
+        INFO(hwy::TargetName(target));
+        check_batch_bitwise(fuzzy::load_engine(kRules + "/collision_avoidance.json"), 100'000);
+        check_random_grids(16, 5'000);
     }
+    hwy::SetSupportedTargetsForTest(0);  // back to what the CPU supports
 }
 
 TEST_CASE("Batch of the 3-rule piecewise-linear Mamdani base equals evaluate() bitwise on 10^6 rows", "[batch][simd]") {

@@ -28,7 +28,8 @@ struct Level {
 };
 
 // table[index] per lane, for a table of `size` entries padded with zeros to a multiple of
-// kPieceTable: in-register permutes when it fits two vectors (AVX-512) or one, else a gather.
+// kPieceTable: in-register permutes when it fits two AVX-512 vectors, else a gather (on AVX2
+// a table of at most 4 entries, an input with one breakpoint, is too rare to matter).
 template <class DT, class T>
 HWY_INLINE hn::Vec<DT> lookup(DT dt, const T* HWY_RESTRICT table, std::size_t size, VI index) {
 #if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
@@ -43,9 +44,6 @@ HWY_INLINE hn::Vec<DT> lookup(DT dt, const T* HWY_RESTRICT table, std::size_t si
         }
     }
 #endif
-    if (size <= hn::Lanes(dt)) {
-        return hn::TableLookupLanes(hn::LoadU(dt, table), hn::IndicesFromVec(dt, index));
-    }
     return hn::GatherIndex(dt, table, index);
 }
 
