@@ -31,7 +31,7 @@ struct Level {
 // kPieceTable: in-register permutes when it fits two AVX-512 vectors, else a gather (on AVX2
 // a table of at most 4 entries, an input with one breakpoint, is too rare to matter).
 template <class DT, class T>
-HWY_INLINE hn::Vec<DT> lookup(DT dt, const T* HWY_RESTRICT table, std::size_t size, VI index) {
+HWY_INLINE hn::Vec<DT> lookup(DT dt, const T* HWY_RESTRICT table, [[maybe_unused]] std::size_t size, VI index) {
 #if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
     static_assert(SimdSugenoGrid::kPieceTable == 16);
     if (size <= 16) {  // vpermt2pd / vpermt2q: 16 entries from two registers
