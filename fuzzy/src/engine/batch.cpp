@@ -28,16 +28,26 @@ void Engine::evaluate_batch(std::span<const double> inputs, std::span<double> ou
     if (plan_->stateful) threads = 1;
     const std::size_t chunks = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(rows, 1));
     // A sole Sugeno grid runs several rows per vector (engine/batch_simd.hpp); the rows it
-    // leaves (NaN inputs, the tail) take evaluate() below.
+    // leaves (NaN inputs, the tail shorter than a vector) take evaluate() below.
     const std::optional<detail::SimdSugenoGrid> simd = detail::make_simd_sugeno_grid(*plan_);
     const auto run = [&](std::size_t chunk) {
         Workspace workspace = make_workspace();
         const std::size_t begin = rows * chunk / chunks;
         const std::size_t end = rows * (chunk + 1) / chunks;
-        std::vector<std::uint8_t> scalar(simd ? end - begin : 0, 0);
-        if (simd) detail::simd_sugeno_grid_rows(*simd, inputs.data() + begin * input_width, outputs.data() + begin, end - begin, scalar.data());
-        for (std::size_t r = begin; r < end; ++r) {
-            if (simd && scalar[r - begin] == 0) continue;
+        std::size_t r = begin;
+        if (simd) {
+            std::vector<std::uint8_t> nan_rows(end - begin, 0);
+            const detail::SimdRowsDone done = detail::simd_sugeno_grid_rows(
+                *simd, inputs.data() + begin * input_width, outputs.data() + begin, end - begin, nan_rows.data());
+            for (std::size_t k = 0; done.flagged > 0 && k < done.rows; ++k) {
+                if (nan_rows[k] != 0) {
+                    evaluate(inputs.subspan((begin + k) * input_width, input_width),
+                             outputs.subspan((begin + k) * output_width, output_width), workspace);
+                }
+            }
+            r = begin + done.rows;
+        }
+        for (; r < end; ++r) {
             evaluate(inputs.subspan(r * input_width, input_width),
                      outputs.subspan(r * output_width, output_width), workspace);
         }

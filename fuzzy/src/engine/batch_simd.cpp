@@ -139,15 +139,20 @@ HWY_INLINE void finish(const SimdSugenoGrid& grid, V weighted, V weights, double
 }
 
 // Flags the rows of one vector that have a NaN input, for the caller to evaluate.
+// Flags the rows of one vector that have a NaN input, for the caller to evaluate; returns
+// how many.
 template <class Mask>
-HWY_INLINE void flag_nan_rows(Mask nan_lanes, const double* block, std::size_t width, std::uint8_t* flags) {
+HWY_INLINE std::size_t flag_nan_rows(Mask nan_lanes, const double* block, std::size_t width, std::uint8_t* flags) {
     const D d;
-    if (hn::AllFalse(d, nan_lanes)) [[likely]] return;
+    if (hn::AllFalse(d, nan_lanes)) [[likely]] return 0;
+    std::size_t flagged = 0;
     for (std::size_t lane = 0; lane < hn::Lanes(d); ++lane) {
-        for (std::size_t i = 0; i < width; ++i) {
-            if (std::isnan(block[lane * width + i])) flags[lane] = 1;
-        }
+        bool nan = false;
+        for (std::size_t i = 0; i < width; ++i) nan = nan || std::isnan(block[lane * width + i]);
+        flags[lane] = nan ? 1 : 0;
+        flagged += nan ? 1 : 0;
     }
+    return flagged;
 }
 
 #if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
@@ -173,8 +178,8 @@ HWY_INLINE void transpose8x8(const __m512d* r, V* c) {
 
 // The 4-level grid with cubes (SimdSugenoGrid::cubes), 8 rows per AVX-512 vector: the 16
 // cells of a row are two aligned loads from its cube, transposed to one vector per cell.
-void cube_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRICT inputs, double* HWY_RESTRICT outputs,
-                    std::size_t rows, std::uint8_t* HWY_RESTRICT scalar_rows) {
+SimdRowsDone cube_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRICT inputs, double* HWY_RESTRICT outputs,
+                    std::size_t rows, std::uint8_t* HWY_RESTRICT nan_rows) {
     const D d;
     const DI di;
     constexpr std::size_t kLanes = 8;
@@ -185,6 +190,7 @@ void cube_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRICT input
     std::array<V, kMaxLoadedColumns> columns;
     alignas(64) std::int64_t bases[kLanes];
     std::size_t r = 0;
+    std::size_t flagged = 0;
     for (; r + kLanes <= rows; r += kLanes) {
         const double* block = inputs + r * width;
         if (width <= kMaxLoadedColumns) load_columns(block, width, columns.data());
@@ -225,15 +231,15 @@ void cube_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRICT input
             }
         }
         finish(grid, weighted, weights, outputs + r);
-        flag_nan_rows(nan_lanes, block, width, scalar_rows + r);
+        flagged += flag_nan_rows(nan_lanes, block, width, nan_rows + r);
     }
-    for (; r < rows; ++r) scalar_rows[r] = 1;  // the tail: fewer rows than lanes
+    return SimdRowsDone{r, flagged};
 }
 #endif
 
 template <bool kUniformWeight>
-void sugeno_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRICT inputs, double* HWY_RESTRICT outputs,
-                      std::size_t rows, std::uint8_t* HWY_RESTRICT scalar_rows) {
+SimdRowsDone sugeno_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRICT inputs, double* HWY_RESTRICT outputs,
+                      std::size_t rows, std::uint8_t* HWY_RESTRICT nan_rows) {
     const D d;
     const DI di;
     const std::size_t lanes = hn::Lanes(d);
@@ -246,6 +252,7 @@ void sugeno_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRICT inp
     std::array<Level, 6> levels;
     std::array<V, kMaxLoadedColumns> columns;
     std::size_t r = 0;
+    std::size_t flagged = 0;
     for (; r + lanes <= rows; r += lanes) {
         const double* block = inputs + r * width;
         if (width <= kMaxLoadedColumns) load_columns(block, width, columns.data());
@@ -288,24 +295,18 @@ void sugeno_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRICT inp
             }
         }
         finish(grid, weighted, weights, outputs + r);
-        flag_nan_rows(nan_lanes, block, width, scalar_rows + r);
+        flagged += flag_nan_rows(nan_lanes, block, width, nan_rows + r);
     }
-    for (; r < rows; ++r) scalar_rows[r] = 1;  // the tail: fewer rows than lanes
+    return SimdRowsDone{r, flagged};
 }
 
-void SugenoGridRows(const SimdSugenoGrid& grid, const double* inputs, double* outputs, std::size_t rows,
-                    std::uint8_t* scalar_rows) {
+SimdRowsDone SugenoGridRows(const SimdSugenoGrid& grid, const double* inputs, double* outputs, std::size_t rows,
+                            std::uint8_t* nan_rows) {
 #if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
-    if (!grid.cubes.empty()) {
-        cube_grid_rows(grid, inputs, outputs, rows, scalar_rows);
-        return;
-    }
+    if (!grid.cubes.empty()) return cube_grid_rows(grid, inputs, outputs, rows, nan_rows);
 #endif
-    if (grid.uniform_weight) {
-        sugeno_grid_rows<true>(grid, inputs, outputs, rows, scalar_rows);
-    } else {
-        sugeno_grid_rows<false>(grid, inputs, outputs, rows, scalar_rows);
-    }
+    if (grid.uniform_weight) return sugeno_grid_rows<true>(grid, inputs, outputs, rows, nan_rows);
+    return sugeno_grid_rows<false>(grid, inputs, outputs, rows, nan_rows);
 }
 
 const char* TargetName() { return hwy::TargetName(HWY_TARGET); }
@@ -319,9 +320,9 @@ namespace fuzzy::detail {
 HWY_EXPORT(SugenoGridRows);
 HWY_EXPORT(TargetName);
 
-void simd_sugeno_grid_rows(const SimdSugenoGrid& grid, const double* inputs, double* outputs, std::size_t rows,
-                           std::uint8_t* scalar_rows) noexcept {
-    HWY_DYNAMIC_DISPATCH(SugenoGridRows)(grid, inputs, outputs, rows, scalar_rows);
+SimdRowsDone simd_sugeno_grid_rows(const SimdSugenoGrid& grid, const double* inputs, double* outputs,
+                                   std::size_t rows, std::uint8_t* nan_rows) noexcept {
+    return HWY_DYNAMIC_DISPATCH(SugenoGridRows)(grid, inputs, outputs, rows, nan_rows);
 }
 
 const char* simd_target_name() noexcept { return HWY_DYNAMIC_DISPATCH(TargetName)(); }

@@ -71,13 +71,20 @@ struct SimdSugenoGrid {
 /// The SIMD tables of the engine's plan when it is such a grid, else nothing.
 std::optional<SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& plan);
 
-/// Evaluates `rows` rows (row-major, input_count values each) into outputs (one per row),
-/// several at a time with the widest vector instructions the CPU has (Highway's dynamic
-/// dispatch). The arithmetic is evaluate()'s, operation for operation (no fused multiply-add),
-/// so the results are bitwise equal. Rows with a NaN input are not written: their flag in
-/// `scalar_rows` is set, for the caller to evaluate them the usual way.
-void simd_sugeno_grid_rows(const SimdSugenoGrid& grid, const double* inputs, double* outputs, std::size_t rows,
-                           std::uint8_t* scalar_rows) noexcept;
+/// What simd_sugeno_grid_rows() left to the caller.
+struct SimdRowsDone {
+    std::size_t rows = 0;     // rows [0, rows) were evaluated (a multiple of the vector width)
+    std::size_t flagged = 0;  // how many of them have a NaN input (their flag is set)
+};
+
+/// Evaluates rows (row-major, input_count values each) into outputs (one per row), several
+/// at a time with the widest vector instructions the CPU has (Highway's dynamic dispatch),
+/// as many as fill whole vectors. The arithmetic is evaluate()'s, operation for operation (no
+/// fused multiply-add), so the results are bitwise equal. Rows with a NaN input get an
+/// unspecified output and their flag in `nan_rows` set (the caller zeroed the flags), for the
+/// caller to evaluate them the usual way, as the rows beyond the returned count.
+SimdRowsDone simd_sugeno_grid_rows(const SimdSugenoGrid& grid, const double* inputs, double* outputs,
+                                   std::size_t rows, std::uint8_t* nan_rows) noexcept;
 
 /// The instruction set the dispatch chose on this CPU ("AVX3", "AVX2", "SSE4", ...).
 const char* simd_target_name() noexcept;
