@@ -4,9 +4,12 @@
 // (rules/collision_avoidance.json) and the 3-rule piecewise-linear Mamdani base
 // (rules/track_keeping.json). 100,000 rows per iteration, drawn uniformly over each input's
 // range with a fixed seed. Read items_per_second (CPU time): evaluations per second per core.
+// The /rows:64 cases call evaluate_batch() on 64 rows at a time (what a caller stepping a few
+// ships does), where anything the call prepares per call shows.
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <random>
@@ -34,6 +37,7 @@ std::vector<double> uniform_rows(const fuzzy::Engine& engine) {
 
 template <bool Simd>
 void BM_Batch(benchmark::State& state, const char* file) {
+    const auto per_call = static_cast<std::size_t>(state.range(0));  // rows per evaluate_batch() call
     const fuzzy::Engine engine = fuzzy::load_engine(std::filesystem::path(FUZZY_BENCH_RULES_DIR) / file);
     const std::size_t in = engine.inputs().size();
     const std::size_t out = engine.outputs().size();
@@ -42,7 +46,11 @@ void BM_Batch(benchmark::State& state, const char* file) {
     fuzzy::Workspace workspace = engine.make_workspace();
     for (auto _ : state) {
         if constexpr (Simd) {
-            engine.evaluate_batch(rows, outputs, 1);
+            for (std::size_t r = 0; r < kRows; r += per_call) {
+                const std::size_t n = std::min(per_call, kRows - r);
+                engine.evaluate_batch(std::span<const double>(rows).subspan(r * in, n * in),
+                                      std::span<double>(outputs).subspan(r * out, n * out), 1);
+            }
         } else {
             for (std::size_t r = 0; r < kRows; ++r) {
                 engine.evaluate(std::span<const double>(rows).subspan(r * in, in),
@@ -59,9 +67,10 @@ void BM_BatchScalar(benchmark::State& state, const char* file) { BM_Batch<false>
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_BatchSimd, collision210, "collision_avoidance.json")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_BatchScalar, collision210, "collision_avoidance.json")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_BatchSimd, track_keeping, "track_keeping.json")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_BatchScalar, track_keeping, "track_keeping.json")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BatchSimd, collision210, "collision_avoidance.json")->Arg(kRows)->ArgName("rows")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BatchScalar, collision210, "collision_avoidance.json")->Arg(kRows)->ArgName("rows")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BatchSimd, collision210, "collision_avoidance.json")->Arg(64)->ArgName("rows")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BatchSimd, track_keeping, "track_keeping.json")->Arg(kRows)->ArgName("rows")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BatchScalar, track_keeping, "track_keeping.json")->Arg(kRows)->ArgName("rows")->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cstdint>
-#include <optional>
 #include <thread>
 #include <vector>
 
@@ -29,7 +28,7 @@ void Engine::evaluate_batch(std::span<const double> inputs, std::span<double> ou
     const std::size_t chunks = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(rows, 1));
     // A sole Sugeno grid runs several rows per vector (engine/batch_simd.hpp); the rows it
     // leaves (NaN inputs, the tail shorter than a vector) take evaluate() below.
-    const std::optional<detail::SimdSugenoGrid> simd = detail::make_simd_sugeno_grid(*plan_);
+    const detail::SimdSugenoGrid* simd = plan_->simd_grid.get();
     const auto run = [&](std::size_t chunk) {
         Workspace workspace = make_workspace();
         const std::size_t begin = rows * chunk / chunks;

@@ -248,7 +248,7 @@ SimdRowsDone sugeno_grid_rows(const SimdSugenoGrid& grid, const double* HWY_REST
     const VI row_offsets = hn::Mul(hn::Iota(di, 0), hn::Set(di, static_cast<std::int64_t>(width)));
     const V zero = hn::Zero(d);
     const V weight = hn::Set(d, grid.weight);
-    const double* HWY_RESTRICT sums = grid.cell_sums;
+    const double* HWY_RESTRICT sums = grid.cell_sums.data();
     std::array<Level, 6> levels;
     std::array<V, kMaxLoadedColumns> columns;
     std::size_t r = 0;

@@ -2,7 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <optional>
+#include <memory>
 #include <vector>
 
 #include "engine/plan.hpp"
@@ -12,7 +12,8 @@ namespace fuzzy::detail {
 /// The tables of a sole Sugeno grid (Plan::sole_sugeno_grid: paired inputs, one Minimum grid
 /// block of at most 6 variables, a plain WeightedAverage output) laid out for evaluating
 /// several rows at once, one row per vector lane. Built per evaluate_batch() call from the
-/// plan (a few hundred values); evaluation then reads only these and the plan's cell sums.
+/// plan once, by compile_plan() (Plan::simd_grid); self-contained, so engines sharing the plan
+/// share it.
 ///
 /// The layout avoids memory gathers wherever the tables are small (a gather of 8 lanes costs
 /// about as much as 8 loads):
@@ -49,7 +50,7 @@ struct SimdSugenoGrid {
     // padded with zeros to a multiple of kPieceTable, so that two vectors load them whole.
     std::vector<double> left, right, a0, a1, b0, b1, c0, c1;
     std::vector<std::int64_t> offset0, offset1;
-    const double* cell_sums = nullptr;
+    std::vector<double> cell_sums;  // the grid's, copied: per cell weight * constant, then weight
     /// The cube layout, when every level's two terms are neighbours (term[1] = term[0] + 1
     /// wherever both are nonzero), the weights uniform and the grid 4 levels deep: for each
     /// cell c, the weight * constant of the 16 cells a row whose first terms make c visits,
@@ -68,8 +69,8 @@ struct SimdSugenoGrid {
     double default_value = 0.0;
 };
 
-/// The SIMD tables of the engine's plan when it is such a grid, else nothing.
-std::optional<SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& plan);
+/// The SIMD tables of a compiled plan when it is such a grid, else null.
+std::shared_ptr<const SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& plan);
 
 /// What simd_sugeno_grid_rows() left to the caller.
 struct SimdRowsDone {

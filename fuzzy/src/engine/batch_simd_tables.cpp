@@ -1,6 +1,7 @@
 #include <array>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 #include "engine/batch_simd.hpp"
 
@@ -45,21 +46,21 @@ void add_cubes(const Engine::Plan& plan, SimdSugenoGrid& grid) {
 
 }  // namespace
 
-std::optional<SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& plan) {
-    if (!plan.sole_sugeno_grid || plan.stateful || plan.blocks.size() != 1 || plan.outputs.size() != 1) return std::nullopt;
+std::shared_ptr<const SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& plan) {
+    if (!plan.sole_sugeno_grid || plan.stateful || plan.blocks.size() != 1 || plan.outputs.size() != 1) return nullptr;
     const Engine::Plan::Block& block = plan.blocks[0];
     const Engine::Plan::Output& output = plan.outputs[0];
     if (!block.grid || block.grid->conjunction != Engine::Plan::GridConjunction::minimum ||
         block.grid->sugeno_output != 0 || block.grid->variables.empty() || block.grid->variables.size() > 6 ||
         output.combine != Engine::Plan::WeightedCombine::average || output.lock_range || output.lock_previous) {
-        return std::nullopt;
+        return nullptr;
     }
     const CompiledFuzzification& compiled = plan.fuzzification;
-    if (compiled.paired_inputs.size() != plan.inputs.size()) return std::nullopt;
+    if (compiled.paired_inputs.size() != plan.inputs.size()) return nullptr;
     SimdSugenoGrid grid;
     grid.input_count = plan.inputs.size();
     const std::vector<double>& sums = block.grid->cell_sums;
-    grid.cell_sums = sums.data();
+    grid.cell_sums = sums;
     grid.default_value = output.default_value;
     // The same weight in every cell (bitwise: the products must be the scalar path's).
     grid.weight = sums.size() > 1 ? sums[1] : 0.0;
@@ -78,7 +79,7 @@ std::optional<SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& plan) {
         const CompiledFuzzification::PairedInput& p = compiled.paired_inputs[i];
         const CompiledFuzzification::Input& input = compiled.inputs[i];
         const std::size_t breakpoints = input.breakpoint_end - input.breakpoint_begin;
-        if (breakpoints > SimdSugenoGrid::kMaxBreakpoints) return std::nullopt;
+        if (breakpoints > SimdSugenoGrid::kMaxBreakpoints) return nullptr;
         const std::size_t piece_count = 2 * breakpoints + 1;
         grid.inputs.push_back(SimdSugenoGrid::Input{
             p.clamp_min, p.clamp_max, p.range_min, p.range_max, static_cast<std::uint32_t>(grid.breakpoints.size()),
@@ -87,7 +88,7 @@ std::optional<SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& plan) {
         for (std::size_t j = 0; j < breakpoints; ++j) {
             const double b = compiled.breakpoints[input.breakpoint_begin + j];
             // Counting needs them strictly increasing (compile() sorts and dedups them).
-            if (j > 0 && !(grid.breakpoints.back() < b)) return std::nullopt;
+            if (j > 0 && !(grid.breakpoints.back() < b)) return nullptr;
             grid.breakpoints.push_back(b);
         }
         for (std::size_t q = p.piece_begin; q < p.piece_begin + piece_count; ++q) {
@@ -120,7 +121,7 @@ std::optional<SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& plan) {
         }
     }
     if (neighbours && grid.uniform_weight && grid.grid_inputs.size() == 4) add_cubes(plan, grid);
-    return grid;
+    return std::make_shared<const SimdSugenoGrid>(std::move(grid));
 }
 
 }  // namespace fuzzy::detail

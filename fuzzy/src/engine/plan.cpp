@@ -9,6 +9,7 @@
 #include "fuzzy/defuzzifier/weighted.hpp"
 #include "fuzzy/term/constant.hpp"
 #include "fuzzy/term/function.hpp"
+#include "engine/batch_simd.hpp"
 #include "fuzzylite_semantics.hpp"
 
 namespace fuzzy {
@@ -407,6 +408,7 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
                                                        : consequents_per_output[o];
     }
     plan.exact_shape_begin.push_back(to_u32(plan.exact_corners.size()));
+    plan.simd_grid = detail::make_simd_sugeno_grid(plan);
     return plan;
 }
 

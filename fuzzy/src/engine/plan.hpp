@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -11,6 +12,10 @@
 #include "fuzzy/engine.hpp"
 
 namespace fuzzy {
+
+namespace detail {
+struct SimdSugenoGrid;  // engine/batch_simd.hpp
+}
 
 /// The compiled form of an engine: flat arrays indexed by position, so that evaluation does no
 /// name lookups, follows no maps and allocates nothing. Built once by the Engine constructor.
@@ -167,6 +172,9 @@ struct Engine::Plan {
     /// all_paired, one weighted output, one block and that a Sugeno grid (the MVFF bases):
     /// evaluate() skips the loops over blocks and outputs.
     bool sole_sugeno_grid = false;
+    /// The tables of evaluate_batch()'s vector path when the plan has one (a sole Sugeno
+    /// grid), built once here rather than per call (a cube per cell is some 27 KB to fill).
+    std::shared_ptr<const detail::SimdSugenoGrid> simd_grid;
 };
 
 /// Grids have at most this many variables (their odometer state lives on the stack); blocks
