@@ -1,5 +1,6 @@
 #include <array>
-#include <cstring>
+#include <bit>
+#include <cstdint>
 #include <limits>
 #include <utility>
 
@@ -66,7 +67,8 @@ std::shared_ptr<const SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& 
     grid.weight = sums.size() > 1 ? sums[1] : 0.0;
     grid.uniform_weight = true;
     for (std::size_t k = 1; k < sums.size(); k += 2) {
-        grid.uniform_weight = grid.uniform_weight && std::memcmp(&sums[k], &grid.weight, sizeof(double)) == 0;
+        grid.uniform_weight =
+            grid.uniform_weight && std::bit_cast<std::uint64_t>(sums[k]) == std::bit_cast<std::uint64_t>(grid.weight);
     }
     // The grid level of each input and its stride in doubles of cell_sums (0: not in the grid).
     std::vector<std::int64_t> stride_of(plan.inputs.size(), 0);
