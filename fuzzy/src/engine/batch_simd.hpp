@@ -11,8 +11,8 @@ namespace fuzzy::detail {
 
 /// The tables of a sole Sugeno grid (Plan::sole_sugeno_grid: paired inputs, one Minimum grid
 /// block of at most 6 variables, a plain WeightedAverage output) laid out for evaluating
-/// several rows at once, one row per vector lane. Built per evaluate_batch() call from the
-/// plan once, by compile_plan() (Plan::simd_grid); self-contained, so engines sharing the plan
+/// several rows at once, one row per vector lane. Built once, by compile_plan()
+/// (Plan::simd_grid); self-contained (the cell sums are copied), so engines sharing the plan
 /// share it.
 ///
 /// The layout avoids memory gathers wherever the tables are small (a gather of 8 lanes costs
@@ -21,9 +21,9 @@ namespace fuzzy::detail {
 ///    piece = #(b_j < x) + #(b_j <= x) is the scalar path's 2 * below + on_breakpoint
 ///    (CompiledFuzzification::View::fuzzify), two compares per breakpoint against broadcast
 ///    constants;
-///  - each per-piece field is a table of at most kPieceTable entries, read with in-register
-///    permutes (AVX-512: one vpermt2pd for 16 entries; narrower targets: one permute when the
-///    table fits a vector, else a gather);
+///  - each per-piece field is a table of at most kPieceTable entries, read with one
+///    in-register permute on AVX-512 (vpermt2pd over two registers); larger tables, and
+///    narrower targets, gather;
 ///  - a piece with no nonzero term (count 0) has all coefficients 0, so its degrees are
 ///    exactly +0 and the grid adds nothing, as evaluate()'s early return does;
 ///  - when every cell's weight is the same (all rules of weight 1 filling the grid, as the
@@ -52,7 +52,8 @@ struct SimdSugenoGrid {
     std::vector<std::int64_t> offset0, offset1;
     std::vector<double> cell_sums;  // the grid's, copied: per cell weight * constant, then weight
     /// The cube layout, when every level's two terms are neighbours (term[1] = term[0] + 1
-    /// wherever both are nonzero), the weights uniform and the grid 4 levels deep: for each
+    /// wherever both are nonzero), the weights uniform, every cell sum finite (a degree-0
+    /// slot may read another cell: 0 * inf would be NaN) and the grid 4 levels deep: for each
     /// cell c, the weight * constant of the 16 cells a row whose first terms make c visits,
     /// in visit order (level 0 the most significant bit), 0 where a neighbour lies beyond the
     /// grid. A row then reads two aligned vectors instead of 16 gathered lanes; 8 rows are

@@ -1,5 +1,6 @@
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -21,6 +22,9 @@ void add_cubes(const Engine::Plan& plan, SimdSugenoGrid& grid) {
         cells *= terms[k];
     }
     if (cells == 0 || 2 * cells != g.cell_sums.size() || cells > 4096) return;  // 4096 cubes: 512 KiB
+    for (const double sum : g.cell_sums) {
+        if (!std::isfinite(sum)) return;
+    }
     grid.cubes.assign(g.cell_sums.size() / 2, SimdSugenoGrid::Cube{});
     std::array<std::size_t, 4> t{};
     for (t[0] = 0; t[0] < terms[0]; ++t[0]) {
