@@ -1,6 +1,7 @@
 #include "marine/colreg_navigator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -20,6 +21,81 @@ double closest_on_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& w,
     t = std::clamp(t, 0.0, std::max(0.0, duration));
     return (p + t * w).norm();
 }
+
+// The own ship's predicted path for one candidate heading: from its present heading it turns
+// to the candidate at a constant rate along a circular arc (speed kept), then holds the
+// candidate. The arc matters: a large turn towards a near target first closes on it, which a
+// prediction that kept the old velocity through the turn (or jumped to the new one) does not
+// see. The arc is flown as chords of at most kArcChordDeg; each chord's closest approach is
+// exact for a target's straight motion. Built once per candidate and shared by the targets.
+constexpr double kArcChordDeg = 20.0;
+constexpr int kMaxChords = 9;  // a turn is at most 180 deg
+
+// sin and cos of |x| <= kArcChordDeg (Taylor to x^9: error below 1e-9), without a libm
+// call: the candidate scan builds one path per candidate and outer step.
+Eigen::Vector2d small_angle_cos_sin(double x) noexcept {
+    const double x2 = x * x;
+    const double c = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
+    const double s = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0))));
+    return {c, s};
+}
+
+Eigen::Vector2d rotate(const Eigen::Vector2d& v, const Eigen::Vector2d& cos_sin) noexcept {
+    return {cos_sin.x() * v.x() - cos_sin.y() * v.y(), cos_sin.y() * v.x() + cos_sin.x() * v.y()};
+}
+
+Eigen::Vector2d unit(double heading_rad) noexcept {
+    return {std::cos(heading_rad), std::sin(heading_rad)};
+}
+
+class OwnPath {
+public:
+    // From the present heading (unit vector `own_dir`) by `turn_rad` (in [-pi, pi]) to the
+    // heading with unit vector `final_dir`.
+    OwnPath(double speed, const Eigen::Vector2d& own_dir, double turn_rad,
+            const Eigen::Vector2d& final_dir, double turn_rate_deg_per_min,
+            double horizon_min) noexcept
+        : final_(speed * final_dir) {
+        const double turn_deg = std::abs(rad_to_deg(turn_rad));
+        const double lag = std::min(horizon_min, turn_deg / turn_rate_deg_per_min);
+        rest_min_ = horizon_min - lag;
+        if (!(lag > 0.0)) return;
+        chords_ = std::clamp(static_cast<int>(std::ceil(turn_deg / kArcChordDeg)), 1, kMaxChords);
+        dt_min_ = lag / chords_;
+        const double step = (turn_rad < 0.0 ? -1.0 : 1.0) * deg_to_rad(turn_rate_deg_per_min) * dt_min_;
+        const Eigen::Vector2d cs = small_angle_cos_sin(step);
+        // The first chord's mean velocity: the arc from heading h to h + step, over dt; each
+        // next chord is it rotated by one more step.
+        Eigen::Vector2d v = rotate(Eigen::Vector2d(cs.y(), 1.0 - cs.x()), own_dir) * (speed / step);
+        for (int k = 0; k < chords_; ++k) {
+            chord_[static_cast<std::size_t>(k)] = v;
+            v = rotate(v, cs);
+        }
+    }
+
+    // From the present heading to `heading_rad`.
+    OwnPath(const OwnShipState& own, double speed, double heading_rad,
+            double turn_rate_deg_per_min, double horizon_min) noexcept
+        : OwnPath(speed, unit(own.heading_rad), angle_diff_rad(heading_rad, own.heading_rad),
+                  unit(heading_rad), turn_rate_deg_per_min, horizon_min) {}
+
+    // Closest distance to a target at relative position `p` (nm) sailing `vt` (nm/min).
+    [[nodiscard]] double pass_nm(Eigen::Vector2d p, const Eigen::Vector2d& vt) const noexcept {
+        double closest = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < chords_; ++k) {
+            const Eigen::Vector2d w = vt - chord_[static_cast<std::size_t>(k)];
+            closest = std::min(closest, closest_on_segment(p, w, dt_min_));
+            p += dt_min_ * w;
+        }
+        return std::min(closest, closest_on_segment(p, vt - final_, rest_min_));
+    }
+
+private:
+    std::array<Eigen::Vector2d, kMaxChords> chord_{};
+    Eigen::Vector2d final_;
+    int chords_ = 0;
+    double dt_min_ = 0.0, rest_min_ = 0.0;
+};
 
 constexpr double kScoreTolerance = 0.05;
 // An alteration keeps its side while it scores within this of the best (one alteration, held).
@@ -86,16 +162,8 @@ double ColregNavigator::predicted_pass_nm(const OwnShipState& own, double speed_
                                           double heading_rad, const Kinematics& target,
                                           double turn_rate_deg_per_min,
                                           double horizon_min) noexcept {
-    const double turn_deg = std::abs(rad_to_deg(angle_diff_rad(heading_rad, own.heading_rad)));
-    const double lag = std::min(horizon_min, turn_deg / turn_rate_deg_per_min);
-    const Eigen::Vector2d p = target.position_nm - own.kinematics.position_nm;
-    const Eigen::Vector2d w1 = target.velocity_nm_per_min - own.kinematics.velocity_nm_per_min;
-    const double first = closest_on_segment(p, w1, lag);
-    const Eigen::Vector2d v2(speed_nm_per_min * std::cos(heading_rad),
-                             speed_nm_per_min * std::sin(heading_rad));
-    const double second =
-        closest_on_segment(p + lag * w1, target.velocity_nm_per_min - v2, horizon_min - lag);
-    return std::min(first, second);
+    return OwnPath(own, speed_nm_per_min, heading_rad, turn_rate_deg_per_min, horizon_min)
+        .pass_nm(target.position_nm - own.kinematics.position_nm, target.velocity_nm_per_min);
 }
 
 double ColregNavigator::base_heading_rad(double psi_tk_rad) const noexcept {
@@ -135,12 +203,16 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
     // steering it does not engage the target again at once.
     const double clear_nm =
         std::max(settings_.pass_distance_nm, settings_.activation_dcpa_nm) + 0.5;
+    const OwnPath return_path(own, speed, own.return_heading_rad, turn_rate, horizon);
+    const auto return_pass_nm = [&](std::size_t i) {
+        return return_path.pass_nm(targets[i].position_nm - own.kinematics.position_nm,
+                                   targets[i].velocity_nm_per_min);
+    };
     bool return_clear = true;
     for (std::size_t i = 0; i < n && return_clear; ++i) {
         const Eigen::Vector2d rel = targets[i].position_nm - own.kinematics.position_nm;
         if (rel.norm() > settings_.detection_range_nm) continue;
-        return_clear = predicted_pass_nm(own, speed, own.return_heading_rad, targets[i],
-                                         turn_rate, horizon) >= clear_nm;
+        return_clear = return_pass_nm(i) >= clear_nm;
     }
 
     bool any_engaged = false, any_acting = false;
@@ -160,8 +232,7 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
             bool candidate = true;
             if (t.released) {
                 cls.risk_dcpa_nm = std::numeric_limits<double>::infinity();
-                candidate = predicted_pass_nm(own, speed, own.return_heading_rad, targets[i],
-                                              turn_rate, horizon) < settings_.pass_distance_nm;
+                candidate = return_pass_nm(i) < settings_.pass_distance_nm;
             }
             const Situation s = candidate ? classify(g, cls) : Situation::no_risk;
             if (s != Situation::no_risk) {
@@ -211,8 +282,7 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
         ColregTarget& t = targets_[i];
         if (t.acting && !t.past && t.geometry.tcpa_min <= 0.0) {
             // Past: the range opens, and the return heading would pass it safely.
-            t.past = predicted_pass_nm(own, speed, own.return_heading_rad, targets[i], turn_rate,
-                                       horizon) >= settings_.pass_distance_nm;
+            t.past = return_pass_nm(i) >= settings_.pass_distance_nm;
         }
         if (t.acting && !t.past) returning = false;
     }
@@ -229,10 +299,21 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
                 min_size = std::max(min_size, targets_[i].decision.alteration_deg);
             }
         }
+        // One path per candidate; the trigonometry of the reference and the present heading
+        // is shared by all of them.
+        const Eigen::Vector2d own_dir = unit(own.heading_rad), reference_dir = unit(reference_rad_);
+        const double reference_turn = angle_diff_rad(reference_rad_, own.heading_rad);
+        const auto path_for = [&](double a_deg) {
+            const double a = deg_to_rad(a_deg);
+            double turn = reference_turn + a;  // both in [-pi, pi]: one wrap suffices
+            if (turn > pi) turn -= 2.0 * pi;
+            if (turn <= -pi) turn += 2.0 * pi;
+            return OwnPath(speed, own_dir, turn, rotate(reference_dir, unit(a)), turn_rate, horizon);
+        };
         const auto figures = [&](double a_deg) {
             Figures f;
-            const double heading = reference_rad_ + deg_to_rad(a_deg);
-            const Eigen::Vector2d v(speed * std::cos(heading), speed * std::sin(heading));
+            const Eigen::Vector2d v = speed * rotate(reference_dir, unit(deg_to_rad(a_deg)));
+            const OwnPath path = path_for(a_deg);
             for (std::size_t i = 0; i < n; ++i) {
                 if (!considered(i)) continue;
                 const ColregTarget& t = targets_[i];
@@ -245,8 +326,9 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
                     f.resolves = std::min(f.resolves, 0.8 + 0.2 * std::clamp((closing - 0.05) / 0.1, 0.0, 1.0));
                 }
                 if (t.geometry.range_nm > settings_.detection_range_nm) continue;
-                f.pass_nm = std::min(f.pass_nm, predicted_pass_nm(own, speed, heading, targets[i],
-                                                                  turn_rate, horizon));
+                f.pass_nm = std::min(f.pass_nm, path.pass_nm(targets[i].position_nm -
+                                                                 own.kinematics.position_nm,
+                                                             targets[i].velocity_nm_per_min));
             }
             f.safe = 1.0 - danger(f.pass_nm);
             return f;
@@ -254,11 +336,11 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
         // Clears: on heading reference + a every target in range passes beyond the engagement
         // distance with a margin.
         const auto clears = [&](double a_deg) {
-            const double heading = reference_rad_ + deg_to_rad(a_deg);
+            const OwnPath path = path_for(a_deg);
             for (std::size_t i = 0; i < n; ++i) {
                 const Eigen::Vector2d rel = targets[i].position_nm - own.kinematics.position_nm;
                 if (rel.norm() > settings_.detection_range_nm) continue;
-                if (predicted_pass_nm(own, speed, heading, targets[i], turn_rate, horizon) < clear_nm) {
+                if (path.pass_nm(rel, targets[i].velocity_nm_per_min) < clear_nm) {
                     return false;
                 }
             }
