@@ -272,6 +272,22 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
         offset_rad_ = 0.0;
     }
     was_engaged_ = any_engaged;
+    for (std::size_t i = 0; i < n; ++i) {
+        ColregTarget& t = targets_[i];
+        if (t.engaged && std::isnan(t.origin_deg)) {
+            t.origin_deg = rad_to_deg(angle_diff_rad(own.heading_rad, reference_rad_));
+        }
+    }
+    // The side of alteration `a_deg` for target `t` (-1 starboard, +1 port, 0 within a degree
+    // of the heading it engaged on), and the rule base's acceptability of it.
+    const auto side_of = [](const ColregTarget& t, double a_deg) {
+        const double d = a_deg - t.origin_deg;
+        return d < -1.0 ? -1 : d > 1.0 ? 1 : 0;
+    };
+    const auto acceptability = [&](const ColregTarget& t, double a_deg) {
+        const int side = side_of(t, a_deg);
+        return side < 0 ? t.decision.starboard : side > 0 ? t.decision.port : 1.0;
+    };
 
     // Returning: every target acted for is past (range opening); the ship heads back
     // towards the track-keeping heading as far as the targets in range allow.
@@ -319,9 +335,7 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
                 const ColregTarget& t = targets_[i];
                 // A target that is past no longer constrains the side or the size.
                 if (t.engaged && !t.past) {
-                    if (a_deg != 0.0) {
-                        f.acceptable = std::min(f.acceptable, a_deg < 0.0 ? t.decision.starboard : t.decision.port);
-                    }
+                    f.acceptable = std::min(f.acceptable, acceptability(t, a_deg));
                     const double closing = (targets[i].velocity_nm_per_min - v).norm();
                     f.resolves = std::min(f.resolves, 0.8 + 0.2 * std::clamp((closing - 0.05) / 0.1, 0.0, 1.0));
                 }
@@ -346,6 +360,19 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
             }
             return true;
         };
+        // The return may not take a side that an engaged target still closing rules out (a
+        // stand-on target on the port side: Rule 17(c), keep course rather than turn to port
+        // back towards the track).
+        const auto return_allowed = [&](double a_deg) {
+            for (std::size_t i = 0; i < n; ++i) {
+                const ColregTarget& t = targets_[i];
+                if (t.engaged && !t.past && t.geometry.tcpa_min > 0.0 && considered(i) &&
+                    acceptability(t, a_deg) <= 0.0) {
+                    return false;
+                }
+            }
+            return true;
+        };
         const bool in_force = alteration_deg_ != 0.0 && std::abs(alteration_deg_) + 1e-9 >= min_size;
         const Figures current = in_force ? figures(alteration_deg_) : Figures{0.0, 0.0, 0.0, 0.0};
         bool decided = false;
@@ -353,13 +380,13 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
             // Back towards the track-keeping heading as far as clears every target; else hold
             // the alteration while it stays safe.
             const double back_deg = rad_to_deg(angle_diff_rad(own.return_heading_rad, reference_rad_));
-            if (clears(back_deg)) {
+            if (clears(back_deg) && return_allowed(back_deg)) {
                 alteration_deg_ = back_deg;
                 decided = true;
             } else {
                 const double step = settings_.candidate_step_deg * (back_deg > alteration_deg_ ? 1.0 : -1.0);
                 for (double a = back_deg - step; (a - alteration_deg_) * step > 0.0; a -= step) {
-                    if (clears(a)) {
+                    if (clears(a) && return_allowed(a)) {
                         alteration_deg_ = a;
                         decided = true;
                         break;
@@ -419,6 +446,23 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
     const double max_step = deg_to_rad(settings_.colreg_offset_rate_deg_per_min) * dt_min;
     offset_rad_ += std::clamp(target_rad - offset_rad_, -max_step, max_step);
     out.offset_rad = offset_rad_;
+    // Why the applied offset points to port, for the sweep's account of port alterations: the
+    // worst acceptability, among the engaged targets still ahead, of the offset's side seen
+    // from each target's own origin.
+    const double offset_deg = rad_to_deg(offset_rad_);
+    if (!returning && offset_deg > 0.0) {
+        double port_ok = 1.0, commanded_ok = 1.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const ColregTarget& t = targets_[i];
+            if (!t.engaged || t.past || !(all_targets || static_cast<int>(i) == out.selected)) continue;
+            if (side_of(t, offset_deg) > 0) port_ok = std::min(port_ok, t.decision.port);
+            commanded_ok = std::min(commanded_ok, acceptability(t, alteration_deg_));
+        }
+        out.port_reason = port_ok >= 0.5            ? PortReason::allowed
+                          : commanded_ok >= 0.5     ? PortReason::ramping
+                          : port_ok <= 0.0          ? PortReason::ruled_out
+                                                    : PortReason::last_resort;
+    }
     const double max_w = settings_.engagement_rate_per_min * dt_min;
     engagement_ += std::clamp((any_engaged ? 1.0 : 0.0) - engagement_, -max_w, max_w);
     out.engagement = engagement_;

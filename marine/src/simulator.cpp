@@ -128,6 +128,7 @@ SimulationResult simulate(const Scenario& sc, const RuleEngines& engines) {
         s.target_obstacle = av.selected;
         s.situation = av.situation;
         s.returning = av.returning;
+        s.port_reason = av.port_reason;
         s.leg = route.leg();
         result.samples.push_back(s);
     };

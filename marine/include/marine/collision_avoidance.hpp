@@ -75,6 +75,19 @@ struct CollisionAvoidanceSettings {
     double colreg_offset_rate_deg_per_min = 60.0;
 };
 
+/// Why the applied avoidance offset points to port (the COLREG navigator's own account, per
+/// outer step; docs/marine.md, "Port alterations"). The rule base's port acceptability is the
+/// minimum over the engaged targets that are not yet past.
+enum class PortReason {
+    none,         ///< the offset is not to port (or the ship is returning to its track)
+    allowed,      ///< port acceptability >= 0.5: no engaged target forbids it (overtaking,
+                  ///< being overtaken, a static obstacle, or the forbidding targets are past)
+    ramping,      ///< the alteration in force is no longer to port; the rate-limited offset is on its way
+    last_resort,  ///< acceptability in (0, 0.5) (head-on, give-way): every candidate on the
+                  ///< other side was predicted less safe (Rule 2(b))
+    ruled_out,    ///< acceptability 0 (a stand-on target on the port side, Rule 17(c)): never chosen
+};
+
 /// One obstacle's contribution at the current outer step.
 struct ObstacleAssessment {
     Encounter encounter;
@@ -95,6 +108,8 @@ struct AvoidanceOutput {
     /// is past).
     Situation situation = Situation::no_risk;
     bool returning = false;
+    /// COLREG navigator: why the offset points to port (none otherwise, and with the eq. (4) bases).
+    PortReason port_reason = PortReason::none;
 };
 
 /// Psi_ca from the 210-rule base (eq. 4-5) with a gate, hysteresis and a rate limit.

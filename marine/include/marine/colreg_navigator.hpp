@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -28,6 +29,11 @@ struct ColregTarget {
     bool past = false;                       ///< acted for, and the range opened since (latched)
     ColregDecision decision;                 ///< the rule base's last output
     bool released = false;                   ///< released at least once (it engages again only closer)
+    /// The own heading when the target engaged, relative to the reference course (deg,
+    /// positive to port; NaN until set): the target's sides count from it, so that a target
+    /// engaging while an alteration is in force sees a turn back towards the track as the
+    /// turn to port (or starboard) that it is.
+    double origin_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// What the navigator needs besides the targets at one outer step.

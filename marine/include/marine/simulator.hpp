@@ -29,6 +29,7 @@ struct Sample {
     /// ship returning; no_risk / false otherwise.
     Situation situation = Situation::no_risk;
     bool returning = false;
+    PortReason port_reason = PortReason::none;  ///< COLREG navigator: why the offset is to port
     std::size_t leg = 0;          ///< index of the current leg's start waypoint
 };
 
