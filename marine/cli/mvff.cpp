@@ -209,10 +209,10 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     bench->add_option("--out,-o", bench_out, "Output folder (results.csv, results.md, index.html, one folder per run)")
         ->required();
     bench->add_option("--stand-on-tcpa", bench_settings.stand_on_action_tcpa_min,
-                      "Stand-on action point: time to CPA in min (default 12)")
+                      "Judge the stand-on action point by a crisp criterion: time to CPA in min (default 12 when only --stand-on-dcpa is given; without either, the COLREG rule base's own act criterion)")
         ->check(CLI::Range(0.0, 1000.0));
     bench->add_option("--stand-on-dcpa", bench_settings.stand_on_action_dcpa_nm,
-                      "Stand-on action point: CPA distance in nm (default 1)")
+                      "Judge the stand-on action point by a crisp criterion: CPA distance in nm (default 1 when only --stand-on-tcpa is given)")
         ->check(CLI::Range(0.0, 100.0));
     std::filesystem::path bench_tk, bench_ca;
     bench->add_option("--track-keeping-rules", bench_tk, "Run every scenario with this track-keeping rule file");

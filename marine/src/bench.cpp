@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
+#include "fuzzy/io/json_loader.hpp"
 #include "marine/angles.hpp"
+#include "marine/colreg_navigator.hpp"
 #include "marine/output.hpp"
 #include "marine/scenario.hpp"
 #include "marine/track_keeping.hpp"
@@ -44,9 +47,53 @@ std::vector<Kinematics> targets_at(const Scenario& sc, double t) {
     return k;
 }
 
+// The stand-on action point's criterion (BenchSettings): the crisp one, or the rule base's.
+class ActionPoint {
+public:
+    ActionPoint(const SimulationResult& run, const BenchSettings& settings) {
+        if (settings.stand_on_action_tcpa_min || settings.stand_on_action_dcpa_nm) {
+            tcpa_min_ = settings.stand_on_action_tcpa_min.value_or(12.0);
+            dcpa_nm_ = settings.stand_on_action_dcpa_nm.value_or(1.0);
+            return;
+        }
+        const Scenario& sc = run.scenario;
+        std::optional<fuzzy::Engine> engine;
+        if (!sc.collision_avoidance_rules.empty()) {
+            fuzzy::Engine own = fuzzy::load_engine(sc.collision_avoidance_rules);
+            if (ColregNavigator::is_colreg_engine(own)) engine = std::move(own);
+        }
+        if (!engine) engine = fuzzy::load_engine(resolve_rule_file(settings.stand_on_rules, {}));
+        rules_.emplace(std::move(*engine), CollisionAvoidanceSettings{}, 0, sc.safety_radius_nm);
+    }
+
+    [[nodiscard]] bool reached(Situation situation, const RelativeGeometry& g) {
+        if (rules_) {
+            return g.tcpa_min > 0.0 &&
+                   rules_->decide(situation, g.tcpa_min, g.range_nm, g.dcpa_nm).act >=
+                       ColregNavigator::act_threshold;
+        }
+        return g.tcpa_min > 0.0 && g.tcpa_min <= tcpa_min_ && g.dcpa_nm < dcpa_nm_;
+    }
+
+private:
+    std::optional<ColregNavigator> rules_;
+    double tcpa_min_ = 0.0, dcpa_nm_ = 0.0;
+};
+
+TargetVerdict judge(const SimulationResult& run, std::size_t index, const BenchSettings& settings,
+                    ActionPoint& action_point);
+
 }  // namespace
 
 TargetVerdict judge_target(const SimulationResult& run, std::size_t index, const BenchSettings& settings) {
+    ActionPoint action_point(run, settings);
+    return judge(run, index, settings, action_point);
+}
+
+namespace {
+
+TargetVerdict judge(const SimulationResult& run, std::size_t index, const BenchSettings& settings,
+                    ActionPoint& action_point) {
     const Scenario& sc = run.scenario;
     const ShipModel model(sc.ship);
     TargetVerdict v;
@@ -117,10 +164,7 @@ TargetVerdict judge_target(const SimulationResult& run, std::size_t index, const
             const Kinematics own{{s.ship.x_nm, s.ship.y_nm}, model.velocity_nm_per_min(s.ship)};
             const RelativeGeometry g = relative_geometry(own, s.ship.heading_rad, targets_at(sc, s.time_min)[index],
                                                          settings.classification);
-            if (g.tcpa_min > 0.0 && g.tcpa_min <= settings.stand_on_action_tcpa_min &&
-                g.dcpa_nm < settings.stand_on_action_dcpa_nm) {
-                v.action_point_min = s.time_min;
-            }
+            if (action_point.reached(v.situation, g)) v.action_point_min = s.time_min;
         }
         const bool altered = std::abs(deg) >= settings.alteration_threshold_deg;
         if (altered && deg > 0.0) v.port_turn = true;
@@ -184,6 +228,8 @@ TargetVerdict judge_target(const SimulationResult& run, std::size_t index, const
     return v;
 }
 
+}  // namespace
+
 BenchRow bench_row(const SimulationResult& run, const BenchSettings& settings) {
     const Scenario& sc = run.scenario;
     const Summary& s = run.summary;
@@ -213,7 +259,10 @@ BenchRow bench_row(const SimulationResult& run, const BenchSettings& settings) {
     for (std::size_t i = 1; i < run.samples.size(); ++i) {
         row.rudder_travel_deg += std::abs(rad_to_deg(run.samples[i].ship.rudder_rad - run.samples[i - 1].ship.rudder_rad));
     }
-    for (std::size_t k = 0; k < sc.obstacles.size(); ++k) row.targets.push_back(judge_target(run, k, settings));
+    ActionPoint action_point(run, settings);
+    for (std::size_t k = 0; k < sc.obstacles.size(); ++k) {
+        row.targets.push_back(judge(run, k, settings, action_point));
+    }
     return row;
 }
 

@@ -100,7 +100,6 @@ private:
 constexpr double kScoreTolerance = 0.05;
 // An alteration keeps its side while it scores within this of the best (one alteration, held).
 constexpr double kSideTolerance = 0.15;
-constexpr double kActThreshold = 0.5;
 // Below this best score no candidate passes beyond 0.6 nm (with the default pass distance
 // and safety radius): the navigator then maximises the predicted pass.
 constexpr double kSafeEnough = 0.2;
@@ -245,7 +244,7 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
         }
         if (!t.engaged) continue;
         t.decision = decide(t.situation, g.tcpa_min, g.range_nm, g.dcpa_nm);
-        if (t.decision.act >= kActThreshold) t.acting = true;
+        if (t.decision.act >= act_threshold) t.acting = true;
         any_engaged = true;
         any_acting = any_acting || t.acting;
         // The most urgent engaged target: the one closing soonest (ties: the nearer).

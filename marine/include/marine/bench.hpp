@@ -17,11 +17,19 @@ struct BenchSettings {
     /// Rule 8(b): an alteration "large enough to be readily apparent"; 30 deg is the figure
     /// most guidance and published evaluations use.
     double readily_apparent_deg = 30.0;
-    /// The stand-on ship's action point (Rule 17(a)(ii)/(b)): the first instant at which the
-    /// straight-line CPA with the target is closer than `stand_on_action_dcpa_nm` and comes
-    /// within `stand_on_action_tcpa_min`. Before it the stand-on ship keeps course.
-    double stand_on_action_tcpa_min = 12.0;
-    double stand_on_action_dcpa_nm = 1.0;
+    /// The stand-on ship's action point (Rule 17(a)(ii)/(b)); before it the stand-on ship
+    /// keeps course. Unset (the default): the COLREG rule base's own criterion, the first
+    /// instant at which its `act` output for the target's stand-on situation reaches
+    /// `ColregNavigator::act_threshold` on the recorded geometry (tcpa, range, dcpa), so the
+    /// verdict and the navigator read one criterion from one file: the run's
+    /// collision-avoidance file when it is a COLREG base, else `stand_on_rules`. Set either
+    /// figure to judge by a crisp criterion instead: the straight-line CPA closer than
+    /// `stand_on_action_dcpa_nm` (1 nm when unset) within `stand_on_action_tcpa_min` (12 min
+    /// when unset).
+    std::optional<double> stand_on_action_tcpa_min;
+    std::optional<double> stand_on_action_dcpa_nm;
+    /// The COLREG rule base whose criterion judges runs made with another (e.g. the table base).
+    std::filesystem::path stand_on_rules = "collision_avoidance_colreg.json";
     ClassificationSettings classification;
     /// When set, every scenario of the suite runs with these rule files instead of its own
     /// (`mvff bench --collision-avoidance-rules`, to compare navigators on one suite).

@@ -71,6 +71,10 @@ public:
     ColregNavigator(fuzzy::Engine engine, CollisionAvoidanceSettings settings,
                     std::size_t target_count, double safety_radius_nm);
 
+    /// The rule base's `act` output at or above this means "alter course now" (and, for a
+    /// stand-on target, marks the action point that `mvff bench` judges by).
+    static constexpr double act_threshold = 0.5;
+
     /// True if `engine` has the variables of a COLREG rule base (an input "situation").
     [[nodiscard]] static bool is_colreg_engine(const fuzzy::Engine& engine) noexcept;
 
