@@ -103,6 +103,10 @@ py::dict rows_dict(const std::vector<marine::SweepRow>& rows) {
         column<double>(n, [&](std::size_t i) { return rows[i].max_starboard_alteration_deg; });
     d["forbidden_port_alteration_deg"] =
         column<double>(n, [&](std::size_t i) { return rows[i].forbidden_port_alteration_deg; });
+    d["last_resort_port_alteration_deg"] =
+        column<double>(n, [&](std::size_t i) { return rows[i].last_resort_port_alteration_deg; });
+    d["ruled_out_port_alteration_deg"] =
+        column<double>(n, [&](std::size_t i) { return rows[i].ruled_out_port_alteration_deg; });
     if (n != 0 && rows.front().oracle) {
         // The oracle's columns of the CSV (every row has a result when the first has).
         const auto o = [&](std::size_t i) { return rows[i].oracle.value_or(marine::OracleResult{}); };
@@ -145,6 +149,8 @@ std::vector<marine::SweepRow> rows_of(const py::dict& rows) {
     const auto port = field<double>(rows, "max_port_alteration_deg", n);
     const auto starboard = field<double>(rows, "max_starboard_alteration_deg", n);
     const auto forbidden = field<double>(rows, "forbidden_port_alteration_deg", n);
+    const auto last_resort = field<double>(rows, "last_resort_port_alteration_deg", n);
+    const auto ruled_out = field<double>(rows, "ruled_out_port_alteration_deg", n);
     std::vector<marine::SweepRow> out(n);
     for (std::size_t i = 0; i < n; ++i) {
         const auto j = static_cast<py::ssize_t>(i);
@@ -165,6 +171,8 @@ std::vector<marine::SweepRow> rows_of(const py::dict& rows) {
         r.max_port_alteration_deg = port.at(j);
         r.max_starboard_alteration_deg = starboard.at(j);
         r.forbidden_port_alteration_deg = forbidden.at(j);
+        r.last_resort_port_alteration_deg = last_resort.at(j);
+        r.ruled_out_port_alteration_deg = ruled_out.at(j);
     }
     if (rows.contains("oracle_best_cpa_nm")) {
         const auto best = field<double>(rows, "oracle_best_cpa_nm", n);

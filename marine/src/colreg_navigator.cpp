@@ -332,9 +332,10 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
             for (std::size_t i = 0; i < n; ++i) {
                 if (!considered(i)) continue;
                 const ColregTarget& t = targets_[i];
-                // A target that is past no longer constrains the side or the size.
+                // A target that is past no longer constrains the size, nor one whose range
+                // opens the side.
                 if (t.engaged && !t.past) {
-                    f.acceptable = std::min(f.acceptable, acceptability(t, a_deg));
+                    if (t.geometry.tcpa_min > 0.0) f.acceptable = std::min(f.acceptable, acceptability(t, a_deg));
                     const double closing = (targets[i].velocity_nm_per_min - v).norm();
                     f.resolves = std::min(f.resolves, 0.8 + 0.2 * std::clamp((closing - 0.05) / 0.1, 0.0, 1.0));
                 }
@@ -453,7 +454,10 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
         double port_ok = 1.0, commanded_ok = 1.0;
         for (std::size_t i = 0; i < n; ++i) {
             const ColregTarget& t = targets_[i];
-            if (!t.engaged || t.past || !(all_targets || static_cast<int>(i) == out.selected)) continue;
+            if (!t.engaged || t.past || t.geometry.tcpa_min <= 0.0 ||
+                !(all_targets || static_cast<int>(i) == out.selected)) {
+                continue;
+            }
             if (side_of(t, offset_deg) > 0) port_ok = std::min(port_ok, t.decision.port);
             commanded_ok = std::min(commanded_ok, acceptability(t, alteration_deg_));
         }

@@ -51,6 +51,11 @@ TurnVerdict turn_verdict(const SimulationResult& result) noexcept {
             s.situation == Situation::crossing_stand_on) {
             v.max_forbidden_port_deg = std::max(v.max_forbidden_port_deg, deg);
         }
+        if (s.port_reason == PortReason::last_resort) {
+            v.max_last_resort_port_deg = std::max(v.max_last_resort_port_deg, deg);
+        } else if (s.port_reason == PortReason::ruled_out) {
+            v.max_ruled_out_port_deg = std::max(v.max_ruled_out_port_deg, deg);
+        }
         v.max_starboard_deg = std::max(v.max_starboard_deg, -deg);
         if (v.first_side == 0 && std::abs(deg) > 1.0) v.first_side = deg > 0.0 ? 1 : -1;
     }

@@ -90,6 +90,8 @@ SweepRow sweep_row(std::size_t index, const SimulationResult& result) {
     row.max_port_alteration_deg = turns.max_port_deg;
     row.max_starboard_alteration_deg = turns.max_starboard_deg;
     row.forbidden_port_alteration_deg = turns.max_forbidden_port_deg;
+    row.last_resort_port_alteration_deg = turns.max_last_resort_port_deg;
+    row.ruled_out_port_alteration_deg = turns.max_ruled_out_port_deg;
     return row;
 }
 
@@ -134,6 +136,8 @@ SweepAggregate aggregate_sweep(const std::vector<SweepRow>& rows) {
         a.full_circles += r.heading_span_deg >= 360.0 ? 1 : 0;
         a.port_alterations += r.max_port_alteration_deg > 1.0 ? 1 : 0;
         a.forbidden_port_alterations += r.forbidden_port_alteration_deg > 1.0 ? 1 : 0;
+        a.last_resort_port_alterations += r.last_resort_port_alteration_deg > 1.0 ? 1 : 0;
+        a.ruled_out_port_alterations += r.ruled_out_port_alteration_deg > 1.0 ? 1 : 0;
         time_sum += r.time_min;
         a.max_time_min = std::max(a.max_time_min, r.time_min);
         distances.push_back(r.min_distance_nm);
@@ -237,7 +241,8 @@ std::string sweep_rows_csv(const std::vector<SweepRow>& rows) {
     out << std::setprecision(std::numeric_limits<double>::max_digits10);
     out << "index,obstacles,min_distance_nm,collision,clear_of_safety_radius,reached_goal,time_min,"
            "path_length_nm,max_cross_track_nm,avoidance_time_min,heading_span_deg,finite,"
-           "max_port_alteration_deg,max_starboard_alteration_deg,forbidden_port_alteration_deg";
+           "max_port_alteration_deg,max_starboard_alteration_deg,forbidden_port_alteration_deg,"
+           "last_resort_port_alteration_deg,ruled_out_port_alteration_deg";
     const bool oracle = !rows.empty() && rows.front().oracle.has_value();
     if (oracle) {
         out << ",oracle_best_cpa_nm,oracle_avoidable,oracle_safety_achievable,oracle_no_manoeuvre_cpa_nm,"
@@ -249,7 +254,8 @@ std::string sweep_rows_csv(const std::vector<SweepRow>& rows) {
             << r.clear_of_safety_radius << ',' << r.reached_goal << ',' << r.time_min << ','
             << r.path_length_nm << ',' << r.max_cross_track_nm << ',' << r.avoidance_time_min << ','
             << r.heading_span_deg << ',' << r.finite << ',' << r.max_port_alteration_deg << ','
-            << r.max_starboard_alteration_deg << ',' << r.forbidden_port_alteration_deg;
+            << r.max_starboard_alteration_deg << ',' << r.forbidden_port_alteration_deg << ','
+            << r.last_resort_port_alteration_deg << ',' << r.ruled_out_port_alteration_deg;
         if (oracle) {
             const OracleResult o = r.oracle.value_or(OracleResult{});
             out << ',' << o.best_cpa_nm << ',' << o.avoidable << ',' << o.safety_achievable << ','
@@ -272,6 +278,8 @@ std::string sweep_summary_json(const SweepResult& result) {
     j["full_circles"] = a.full_circles;
     j["port_alterations"] = a.port_alterations;
     j["forbidden_port_alterations"] = a.forbidden_port_alterations;
+    j["last_resort_port_alterations"] = a.last_resort_port_alterations;
+    j["ruled_out_port_alterations"] = a.ruled_out_port_alterations;
     nlohmann::json percentiles = nlohmann::json::object();
     for (const auto& [p, v] : a.min_distance_percentiles) {
         std::ostringstream key;
@@ -319,7 +327,9 @@ std::string sweep_summary_text(const SweepResult& result) {
     out << "collisions: " << 100.0 * a.collision_share << " %; all passes >= safety radius: "
         << 100.0 * a.clear_share << " %; goal reached: " << 100.0 * a.goal_share << " %\n";
     out << "runs with an alteration to port: " << a.port_alterations
-        << "; for a head-on, give-way or stand-on target: " << a.forbidden_port_alterations << "\n";
+        << "; for a head-on, give-way or stand-on target: " << a.forbidden_port_alterations
+        << " (last resort: " << a.last_resort_port_alterations
+        << "; port ruled out: " << a.ruled_out_port_alterations << "; the rest allowed)\n";
     if (a.not_finite != 0 || a.full_circles != 0) {
         out << "not finite: " << a.not_finite << "; full circles: " << a.full_circles << "\n";
     }

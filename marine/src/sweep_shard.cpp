@@ -120,7 +120,7 @@ std::vector<SweepRow> read_sweep_rows_csv(std::string_view text, std::string_vie
         }
         const std::vector<std::string_view> f = split(line);
         const RowReader r(source, line_number);
-        const std::size_t fields = oracle ? 22 : 15;
+        const std::size_t fields = oracle ? 24 : 17;
         if (f.size() != fields) r.fail(line, std::to_string(fields) + " comma-separated fields");
         SweepRow row;
         row.index = r.size(f[0]);
@@ -138,16 +138,18 @@ std::vector<SweepRow> read_sweep_rows_csv(std::string_view text, std::string_vie
         row.max_port_alteration_deg = r.number(f[12]);
         row.max_starboard_alteration_deg = r.number(f[13]);
         row.forbidden_port_alteration_deg = r.number(f[14]);
+        row.last_resort_port_alteration_deg = r.number(f[15]);
+        row.ruled_out_port_alteration_deg = r.number(f[16]);
         if (oracle) {
             // What the CSV holds of OracleResult (not `detected` and `candidates`), in its order.
             OracleResult o;
-            o.best_cpa_nm = r.number(f[15]);
-            o.avoidable = r.boolean(f[16]);
-            o.safety_achievable = r.boolean(f[17]);
-            o.no_manoeuvre_cpa_nm = r.number(f[18]);
-            o.detection_min = r.number(f[19]);
-            o.heading_change_deg = r.number(f[20]);
-            o.hold_min = r.number(f[21]);
+            o.best_cpa_nm = r.number(f[17]);
+            o.avoidable = r.boolean(f[18]);
+            o.safety_achievable = r.boolean(f[19]);
+            o.no_manoeuvre_cpa_nm = r.number(f[20]);
+            o.detection_min = r.number(f[21]);
+            o.heading_change_deg = r.number(f[22]);
+            o.hold_min = r.number(f[23]);
             row.oracle = o;
         }
         rows.push_back(row);

@@ -43,7 +43,9 @@ bool same(const SweepRow& a, const SweepRow& b) {
            same(a.avoidance_time_min, b.avoidance_time_min) && same(a.heading_span_deg, b.heading_span_deg) &&
            a.finite == b.finite && same(a.max_port_alteration_deg, b.max_port_alteration_deg) &&
            same(a.max_starboard_alteration_deg, b.max_starboard_alteration_deg) &&
-           same(a.forbidden_port_alteration_deg, b.forbidden_port_alteration_deg);
+           same(a.forbidden_port_alteration_deg, b.forbidden_port_alteration_deg) &&
+           same(a.last_resort_port_alteration_deg, b.last_resort_port_alteration_deg) &&
+           same(a.ruled_out_port_alteration_deg, b.ruled_out_port_alteration_deg);
 }
 
 }  // namespace
@@ -122,6 +124,8 @@ TEST_CASE("the sweep CSV reads back to the same doubles", "[marine][sweep][shard
         r.max_port_alteration_deg = value();
         r.max_starboard_alteration_deg = value();
         r.forbidden_port_alteration_deg = value();
+        r.last_resort_port_alteration_deg = value();
+        r.ruled_out_port_alteration_deg = value();
         rows.push_back(r);
     }
     const std::string csv = sweep_rows_csv(rows);

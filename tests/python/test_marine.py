@@ -174,7 +174,7 @@ def test_bad_shard_arguments_and_csv(mvff, tmp_path):
     assert raised.value.location == "line 2"
     with pytest.raises(fuzzyengine.FuzzyError, match="line 1: expected the header"):
         marine.read_sweep_csv("a,b\n1,2\n")
-    with pytest.raises(ValueError, match="lack the column 'forbidden_port_alteration_deg'"):
+    with pytest.raises(ValueError, match="lack the column 'ruled_out_port_alteration_deg'"):
         marine.sweep_csv({c: [] for c in marine.ROW_COLUMNS[:-1]})
 
 

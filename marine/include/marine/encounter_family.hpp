@@ -36,6 +36,14 @@ struct TurnVerdict {
     /// while standing on (Rule 17(c)). The turns for an overtaking or overtaken target, or for
     /// a later encounter with the same ship, are not counted.
     double max_forbidden_port_deg = 0.0;
+    /// The navigator's own account of those port offsets (`PortReason`, COLREG navigator only):
+    /// the largest port offset made as a last resort while a head-on or give-way target still
+    /// ahead allowed port only as that (acceptability in (0, 0.5)), and the largest one while a
+    /// target still ahead ruled port out (acceptability 0, a stand-on target on the port side).
+    /// The rest of `max_forbidden_port_deg` is allowed: for an overtaking, overtaken or static
+    /// target while the forbidding one is past, or a rate-limited offset on its way back.
+    double max_last_resort_port_deg = 0.0;
+    double max_ruled_out_port_deg = 0.0;
     /// The side of the first applied offset beyond 1 deg: +1 port, -1 starboard, 0 none.
     int first_side = 0;
 };

@@ -80,6 +80,9 @@ struct SweepRow {
     /// Largest offset to port for a target for which COLREG rules it out (`TurnVerdict`).
     double forbidden_port_alteration_deg = 0.0;
     double max_starboard_alteration_deg = 0.0;  ///< largest avoidance offset to starboard
+    /// Largest port offset made as a last resort / while ruled out (`TurnVerdict`).
+    double last_resort_port_alteration_deg = 0.0;
+    double ruled_out_port_alteration_deg = 0.0;
     /// The avoidability oracle's figures, when the sweep ran it (`SweepOptions::oracle`).
     std::optional<OracleResult> oracle;
 };
@@ -95,6 +98,10 @@ struct SweepAggregate {
     std::size_t port_alterations = 0;    ///< runs whose avoidance offset went beyond 1 deg to port
     /// Runs with an alteration beyond 1 deg to port for a head-on, give-way or stand-on target.
     std::size_t forbidden_port_alterations = 0;
+    /// Of those, runs whose port alteration (beyond 1 deg) was a last resort with a head-on or
+    /// give-way target ahead, and runs that turned to port while a target ahead ruled it out.
+    std::size_t last_resort_port_alterations = 0;
+    std::size_t ruled_out_port_alterations = 0;
     /// Closest pass (nm): minimum, percentiles 1, 5, 10, 25, 50, 75, 90 and maximum.
     std::vector<std::pair<double, double>> min_distance_percentiles;  ///< (percent, nm)
     /// Histogram of the closest pass: counts in [0, 0.1), [0.1, 0.2), ... [0.9, 1.0), >= 1.0 nm.

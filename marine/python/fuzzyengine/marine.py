@@ -20,7 +20,8 @@ __all__ = ["Simulation", "SweepResult", "simulate", "random_encounter", "sweep",
 #: The columns of a sweep's rows, in ``mvff sweep --out`` order.
 ROW_COLUMNS = ("index", "obstacles", "min_distance_nm", "collision", "clear_of_safety_radius", "reached_goal",
                "time_min", "path_length_nm", "max_cross_track_nm", "avoidance_time_min", "heading_span_deg", "finite",
-               "max_port_alteration_deg", "max_starboard_alteration_deg", "forbidden_port_alteration_deg")
+               "max_port_alteration_deg", "max_starboard_alteration_deg", "forbidden_port_alteration_deg",
+               "last_resort_port_alteration_deg", "ruled_out_port_alteration_deg")
 
 Simulation = _namedtuple("Simulation", ["summary", "trajectory"])
 Simulation.__doc__ = """One run: ``summary`` is the dict of ``mvff simulate``'s summary.json; ``trajectory``
