@@ -361,7 +361,7 @@ TEST_CASE("mvff sweep --export writes encounters that mvff simulate replays to t
     const std::string mvff = std::string("\"") + MVFF_EXECUTABLE + "\"";
     REQUIRE(run_command("cd \"" + dir.string() + "\" && " + mvff +
                         " sweep -n 40 --seed 7 -j 2 --out rows.csv --export exported --index 3 --index 11 "
-                        "--failing > log.txt 2>&1") == 0);
+                        "--failing --collision-avoidance-rules collision_avoidance.json > log.txt 2>&1") == 0);
     // The rows, to compare with.
     std::ifstream rows(dir / "rows.csv");
     std::string line;
@@ -401,7 +401,9 @@ TEST_CASE("mvff sweep --export writes encounters that mvff simulate replays to t
     const std::size_t chosen_failing_extra =
         failing - ((table[3][4] == "0" ? 1 : 0) + (table[11][4] == "0" ? 1 : 0));
     CHECK(files == 2 + chosen_failing_extra);
-    CHECK(failing > 0);  // seed 7 has failures among its first 40 (about one in ten fails)
+    // The table base fails about one in ten of seed 7 (the COLREG default none of the first
+    // 40), so --failing has something to export.
+    CHECK(failing > 0);
 
     // --export needs a selection, and --index needs --export.
     CHECK(run_command(mvff + " sweep -n 2 --export \"" + (dir / "x").string() + "\" > /dev/null 2>&1") == 3);

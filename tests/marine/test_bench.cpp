@@ -6,6 +6,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -181,6 +182,41 @@ TEST_CASE("stand-on verdicts: course kept to the action point, left early, or a 
     }
 }
 
+TEST_CASE("the stand-on action point is the COLREG rule base's own criterion, read from the rule file",
+          "[marine][bench]") {
+    // Hand-computed from rules/collision_avoidance_colreg.json for this collision course (dcpa 0,
+    // so "dcpa is close" is 1 and "wide" 0; tcpa = 20 - t, range = sqrt(2) 0.275 tcpa): act is
+    // the weighted average of yes = max(soon, near) and no = min(later, far), soon = Ramp 10 -> 6,
+    // later = Ramp 6 -> 10 (min), near = Ramp 3 -> 2, far = Ramp 2 -> 3 (nm); the navigator acts
+    // from act >= 0.5, i.e. from yes >= no.
+    const auto ramp = [](double x, double from, double to) { return std::clamp((x - from) / (to - from), 0.0, 1.0); };
+    double expected = -1.0;
+    for (int k = 0; k <= 200 && expected < 0.0; ++k) {
+        const double t = 0.1 * k, tcpa = 20.0 - t, range = std::sqrt(2.0) * 0.275 * tcpa;
+        const double yes = std::max(ramp(tcpa, 10.0, 6.0), ramp(range, 3.0, 2.0));
+        const double no = std::min(ramp(tcpa, 6.0, 10.0), ramp(range, 2.0, 3.0));
+        if (yes >= no - 1e-12) expected = t;
+    }
+    REQUIRE(expected == Approx(12.0).margin(0.11));  // tcpa 8 min, range 3.1 nm
+    SECTION("kept to the rule base's action point, then a starboard alteration") {
+        const TargetVerdict v = judge_target(hand_run(turn(12.5, -40.0), kFromPort, kSouthbound), 0);
+        REQUIRE(v.action_point_min);
+        CHECK(*v.action_point_min == Approx(expected).margin(0.11));
+        CHECK(v.stand_on_kept);
+        CHECK(v.verdict == "ok");
+    }
+    SECTION("an alteration at t = 10 is early by the rule base, not by a crisp 12 min criterion") {
+        const SimulationResult run = hand_run(turn(10.0, -40.0), kFromPort, kSouthbound);
+        CHECK(judge_target(run, 0).verdict == "course altered before the action point");
+        BenchSettings crisp;
+        crisp.stand_on_action_tcpa_min = 12.0;  // tcpa <= 12: from t = 8
+        const TargetVerdict v = judge_target(run, 0, crisp);
+        REQUIRE(v.action_point_min);
+        CHECK(*v.action_point_min == Approx(8.0).margin(0.11));
+        CHECK(v.verdict == "ok");
+    }
+}
+
 TEST_CASE("bench figures of a hand-made run: extra path, time lost, rudder travel", "[marine][bench]") {
     // Straight along the track: 11 nm in 40 min, path = distance made good.
     const SimulationResult run = hand_run(turn(99.0, 0.0), {30.0, 30.0}, {0.0, 0.0});
@@ -211,6 +247,15 @@ TEST_CASE("the Imazu suite: 22 cases with 1-3 targets, the nominal situations of
     CHECK(report.rows[1].targets[0].initial_situation == Situation::crossing_give_way);
     CHECK(report.rows[2].targets[0].initial_situation == Situation::overtaking);
     CHECK(report.rows[3].targets[0].initial_situation == Situation::crossing_stand_on);
+    // The figures docs/marine.md gives (measured with the default COLREG navigator, which
+    // was not tuned on these cases): no collision and every pass at or beyond the 0.5 nm
+    // safety radius in all 22; a COLREG-correct verdict on the one-on-one cases 1-4.
+    for (const BenchRow& r : report.rows) {
+        INFO(r.scenario << " min distance " << r.min_distance_nm.value_or(-1.0));
+        CHECK_FALSE(r.collision);
+        CHECK(r.clear_of_safety_radius);
+    }
+    for (std::size_t i = 0; i < 4; ++i) CHECK(report.rows[i].targets[0].verdict == "ok");
 
     const fs::path dir = fs::path(MARINE_TEST_TMP_DIR) / "bench_imazu";
     fs::remove_all(dir);

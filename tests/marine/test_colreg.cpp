@@ -98,6 +98,8 @@ TEST_CASE("one-on-one sweeps: no collision, passes >= 0.5 nm, COLREG turn sides"
             CHECK(*r.summary.min_distance_nm >= 0.5);
             const TurnVerdict v = turn_verdict(r);
             CHECK(v.max_forbidden_port_deg <= 1.0);
+            CHECK(v.max_ruled_out_port_deg <= 1.0);
+            CHECK(v.max_last_resort_port_deg <= 1.0);
             if (family != Situation::overtaking && family != Situation::overtaken && v.first_side != 0) {
                 CHECK(v.first_side == -1);  // the first alteration is to starboard
             }
@@ -164,6 +166,30 @@ TEST_CASE("several targets: the table base steers from one into another, the COL
     }
     // The family is not empty: the comparison means something.
     CHECK(steered_into_another >= 3);
+}
+
+TEST_CASE("COLREG navigator: a candidate's pass is predicted along the turning arc",
+          "[marine][colreg][prediction]") {
+    // Own ship at the origin heading 0 at 0.3 nm/min turns to -90 deg at 30 deg/min: a quarter
+    // circle of radius R = 0.3 / (pi / 6) = 0.573 nm about (0, -R), then south along x = R.
+    const double speed = 0.3, rate = 30.0, radius = speed / deg_to_rad(rate);
+    OwnShipState own;
+    own.kinematics = {{0.0, 0.0}, {speed, 0.0}};
+    own.heading_rad = 0.0;
+    const auto pass = [&](const Eigen::Vector2d& at) {
+        return ColregNavigator::predicted_pass_nm(own, speed, deg_to_rad(-90.0), {at, {0.0, 0.0}}, rate, 30.0);
+    };
+    // A still target at the centre: R all through the turn (the chords of at most 20 deg
+    // cut inside the arc by at most R (1 - cos 10 deg)), more afterwards.
+    CHECK(pass({0.0, -radius}) <= radius + 1e-9);
+    CHECK(pass({0.0, -radius}) >= radius * std::cos(deg_to_rad(10.0)) - 1e-9);
+    // A target on the arc, 45 deg into the turn: the turn runs into it. Keeping the old
+    // velocity through the 3 min turn would predict 0.17 nm, jumping to the new one 0.41.
+    const Eigen::Vector2d on_arc(radius * std::sin(deg_to_rad(45.0)), -radius * (1.0 - std::cos(deg_to_rad(45.0))));
+    CHECK(pass(on_arc) <= radius * (1.0 - std::cos(deg_to_rad(10.0))) + 1e-9);
+    // No turn: the straight line's CPA.
+    CHECK(ColregNavigator::predicted_pass_nm(own, speed, 0.0, {{2.0, 0.5}, {0.0, 0.0}}, rate, 30.0) ==
+          Approx(0.5).margin(1e-12));
 }
 
 TEST_CASE("COLREG navigator: the alteration ramps, psi_d has no jump beyond the ramp",

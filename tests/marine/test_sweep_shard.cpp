@@ -140,12 +140,12 @@ TEST_CASE("reading and merging shards refuse what is not one whole sweep", "[mar
     CHECK_THROWS_WITH(read_sweep_rows_csv("", "a.csv"), Catch::Contains("a.csv:line 1: expected the header"));
     CHECK_THROWS_WITH(read_sweep_rows_csv("index,x\n", "a.csv"), Catch::Contains("a.csv:line 1: expected the header"));
     CHECK_THROWS_WITH(read_sweep_rows_csv(header + "0,1,2\n", "a.csv"),
-                      Catch::Contains("a.csv:line 2: expected 15 comma-separated fields"));
-    CHECK_THROWS_WITH(read_sweep_rows_csv(header + "0,1,0.5,2,1,0,60,13,0.1,0,20,1,0,0,0\n", "a.csv"),
+                      Catch::Contains("a.csv:line 2: expected 17 comma-separated fields"));
+    CHECK_THROWS_WITH(read_sweep_rows_csv(header + "0,1,0.5,2,1,0,60,13,0.1,0,20,1,0,0,0,0,0\n", "a.csv"),
                       Catch::Contains("a.csv:line 2: expected 0 or 1, found '2'"));
-    CHECK_THROWS_WITH(read_sweep_rows_csv(header + "0,1,half,0,1,0,60,13,0.1,0,20,1,0,0,0\n", "a.csv"),
+    CHECK_THROWS_WITH(read_sweep_rows_csv(header + "0,1,half,0,1,0,60,13,0.1,0,20,1,0,0,0,0,0\n", "a.csv"),
                       Catch::Contains("expected a number, found 'half'"));
-    CHECK_THROWS_WITH(read_sweep_rows_csv(header + "-1,1,0.5,0,1,0,60,13,0.1,0,20,1,0,0,0\n", "a.csv"),
+    CHECK_THROWS_WITH(read_sweep_rows_csv(header + "-1,1,0.5,0,1,0,60,13,0.1,0,20,1,0,0,0,0,0\n", "a.csv"),
                       Catch::Contains("expected a count, found '-1'"));
     std::vector<SweepRow> rows(5);
     for (std::size_t i = 0; i < rows.size(); ++i) rows[i].index = i;
