@@ -295,9 +295,11 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
     bool returning = any_acting;
     for (std::size_t i = 0; i < n; ++i) {
         ColregTarget& t = targets_[i];
-        if (t.acting && !t.past && t.geometry.tcpa_min <= 0.0) {
-            // Past: the range opens, and the return heading would pass it safely.
-            t.past = return_pass_nm(i) >= settings_.pass_distance_nm;
+        if (t.engaged && !t.past && t.geometry.tcpa_min <= 0.0) {
+            // Past: the range opens, and (for a target acted for) the return heading would
+            // pass it safely. Latched, so that a target on a nearly parallel course, whose
+            // range opens and closes by turns, does not switch a side on and off.
+            t.past = !t.acting || return_pass_nm(i) >= settings_.pass_distance_nm;
         }
         if (t.acting && !t.past) returning = false;
     }
@@ -332,10 +334,9 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
             for (std::size_t i = 0; i < n; ++i) {
                 if (!considered(i)) continue;
                 const ColregTarget& t = targets_[i];
-                // A target that is past no longer constrains the size, nor one whose range
-                // opens the side.
+                // A target that is past no longer constrains the side or the size.
                 if (t.engaged && !t.past) {
-                    if (t.geometry.tcpa_min > 0.0) f.acceptable = std::min(f.acceptable, acceptability(t, a_deg));
+                    f.acceptable = std::min(f.acceptable, acceptability(t, a_deg));
                     const double closing = (targets[i].velocity_nm_per_min - v).norm();
                     f.resolves = std::min(f.resolves, 0.8 + 0.2 * std::clamp((closing - 0.05) / 0.1, 0.0, 1.0));
                 }
@@ -360,13 +361,13 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
             }
             return true;
         };
-        // The return may not take a side that an engaged target still closing rules out (a
+        // The return may not take a side that an engaged target not yet past rules out (a
         // stand-on target on the port side: Rule 17(c), keep course rather than turn to port
         // back towards the track).
         const auto return_allowed = [&](double a_deg) {
             for (std::size_t i = 0; i < n; ++i) {
                 const ColregTarget& t = targets_[i];
-                if (t.engaged && !t.past && t.geometry.tcpa_min > 0.0 && considered(i) &&
+                if (t.engaged && !t.past && considered(i) &&
                     acceptability(t, a_deg) <= 0.0) {
                     return false;
                 }
@@ -412,6 +413,17 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
                 if (figs.back().acceptable > 0.0) best = std::max(best, figs.back().score());
             }
             const double side = alteration_deg_ > 0.0 ? 1.0 : alteration_deg_ < 0.0 ? -1.0 : 0.0;
+            // When no candidate is safe enough, the side already taken is kept while some
+            // alteration on it still passes at the safety radius: swapping sides in the middle
+            // of a turn costs the turn made so far, and a ship swinging from one side to the
+            // other (Rule 8: one alteration, readily apparent) is what puts it across a bow.
+            bool hold_side = false;
+            if (best < kSafeEnough && side != 0.0) {
+                for (std::size_t k = 0; k < cand.size() && !hold_side; ++k) {
+                    hold_side = cand[k] * side > 0.0 && figs[k].acceptable > 0.0 &&
+                                figs[k].pass_nm >= safety_radius_nm_;
+                }
+            }
             double chosen = alteration_deg_, chosen_key = std::numeric_limits<double>::infinity();
             const bool keep = in_force && current.score() >= best - kSideTolerance && best >= kSafeEnough;
             for (std::size_t k = 0; k < cand.size() && !keep; ++k) {
@@ -421,7 +433,8 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
                 double key = 0.0;
                 if (best < kSafeEnough) {
                     // No candidate is safe enough: get as far off as possible, changing side
-                    // only for a clearly wider pass.
+                    // only for a clearly wider pass, and not while the side taken still clears.
+                    if (hold_side && a * side <= 0.0) continue;
                     key = -f.pass_nm + (side != 0.0 && a * side < 0.0 ? 0.2 : 0.0);
                 } else if (f.score() < best - (a * side > 0.0 ? kSideTolerance : kScoreTolerance)) {
                     continue;
@@ -454,10 +467,7 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
         double port_ok = 1.0, commanded_ok = 1.0;
         for (std::size_t i = 0; i < n; ++i) {
             const ColregTarget& t = targets_[i];
-            if (!t.engaged || t.past || t.geometry.tcpa_min <= 0.0 ||
-                !(all_targets || static_cast<int>(i) == out.selected)) {
-                continue;
-            }
+            if (!t.engaged || t.past || !(all_targets || static_cast<int>(i) == out.selected)) continue;
             if (side_of(t, offset_deg) > 0) port_ok = std::min(port_ok, t.decision.port);
             commanded_ok = std::min(commanded_ok, acceptability(t, alteration_deg_));
         }

@@ -26,7 +26,7 @@ struct ColregTarget {
     Situation situation = Situation::no_risk;  ///< fixed from engagement to release
     bool engaged = false;                    ///< classified with a risk of collision, not yet released
     bool acting = false;                     ///< the rule base said act (latched until release)
-    bool past = false;                       ///< acted for, and the range opened since (latched)
+    bool past = false;                       ///< the range opened (and, if acted for, the return heading clears it); latched
     ColregDecision decision;                 ///< the rule base's last output
     bool released = false;                   ///< released at least once (it engages again only closer)
     /// The own heading when the target engaged, relative to the reference course (deg,
