@@ -64,8 +64,9 @@ struct CollisionAvoidanceSettings {
     double max_alteration_deg = 120.0;
     /// ... in steps of this.
     double candidate_step_deg = 5.0;
-    /// The prediction of a candidate's pass assumes the own ship keeps its present velocity
-    /// while it turns at this rate, then sails the candidate heading.
+    /// The prediction of a candidate's pass flies the turn from the present heading to the
+    /// candidate at this rate along a circular arc (the present speed kept), then holds the
+    /// candidate heading.
     double predicted_turn_rate_deg_per_min = 20.0;
     /// Passes predicted further ahead than this are not counted.
     double prediction_horizon_min = 30.0;

@@ -53,8 +53,9 @@ struct OwnShipState {
 /// (every `candidate_step_deg` up to +-`max_alteration_deg`) are scored with the fuzzy conjunction (minimum) of
 /// - safe(a) = 1 - max over all targets in range of the danger of the predicted closest pass
 ///   (1 at or inside the safety radius, 0 at `pass_distance_nm` or beyond), the own ship first
-///   turning at `predicted_turn_rate_deg_per_min`, then holding a;
-/// - acceptable(a) = min over engaged targets of the rule base's acceptability of a's side
+///   turning along a circular arc at `predicted_turn_rate_deg_per_min`, then holding a;
+/// - acceptable(a) = min over engaged targets not yet past of the rule base's acceptability
+///   of a's side, seen from the heading the ship had when the target engaged (its origin)
 ///   (the `all_targets` combination; `most_threatening` counts only the most urgent target);
 /// - resolves(a) = 0.8 + 0.2 ramp(|relative velocity after the turn|, 0.05 -> 0.15 nm/min) for
 ///   each engaged target (minimum): an alteration that runs parallel to a target of the same
@@ -97,8 +98,10 @@ public:
     /// rate limit); 0 when none.
     [[nodiscard]] double alteration_deg() const noexcept { return alteration_deg_; }
 
-    /// Closest predicted distance (nm) to `target` if the own ship, from `own`, turns to
-    /// `heading_rad` at `turn_rate_deg_per_min` and then holds it, within `horizon_min`.
+    /// Closest predicted distance (nm) to `target` (straight motion) if the own ship, from
+    /// `own`, turns to `heading_rad` at `turn_rate_deg_per_min` along a circular arc at
+    /// `speed_nm_per_min` (flown as chords of at most 20 deg) and then holds it, within
+    /// `horizon_min`.
     [[nodiscard]] static double predicted_pass_nm(const OwnShipState& own, double speed_nm_per_min,
                                                   double heading_rad, const Kinematics& target,
                                                   double turn_rate_deg_per_min,
