@@ -1,6 +1,7 @@
 #include "marine/colreg_navigator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -21,10 +22,84 @@ double closest_on_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& w,
     return (p + t * w).norm();
 }
 
+// The own ship's predicted path for one candidate heading: from its present heading it turns
+// to the candidate at a constant rate along a circular arc (speed kept), then holds the
+// candidate. The arc matters: a large turn towards a near target first closes on it, which a
+// prediction that kept the old velocity through the turn (or jumped to the new one) does not
+// see. The arc is flown as chords of at most kArcChordDeg; each chord's closest approach is
+// exact for a target's straight motion. Built once per candidate and shared by the targets.
+constexpr double kArcChordDeg = 20.0;
+constexpr int kMaxChords = 9;  // a turn is at most 180 deg
+
+// sin and cos of |x| <= kArcChordDeg (Taylor to x^9: error below 1e-9), without a libm
+// call: the candidate scan builds one path per candidate and outer step.
+Eigen::Vector2d small_angle_cos_sin(double x) noexcept {
+    const double x2 = x * x;
+    const double c = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
+    const double s = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0))));
+    return {c, s};
+}
+
+Eigen::Vector2d rotate(const Eigen::Vector2d& v, const Eigen::Vector2d& cos_sin) noexcept {
+    return {cos_sin.x() * v.x() - cos_sin.y() * v.y(), cos_sin.y() * v.x() + cos_sin.x() * v.y()};
+}
+
+Eigen::Vector2d unit(double heading_rad) noexcept {
+    return {std::cos(heading_rad), std::sin(heading_rad)};
+}
+
+class OwnPath {
+public:
+    // From the present heading (unit vector `own_dir`) by `turn_rad` (in [-pi, pi]) to the
+    // heading with unit vector `final_dir`.
+    OwnPath(double speed, const Eigen::Vector2d& own_dir, double turn_rad,
+            const Eigen::Vector2d& final_dir, double turn_rate_deg_per_min,
+            double horizon_min) noexcept
+        : final_(speed * final_dir) {
+        const double turn_deg = std::abs(rad_to_deg(turn_rad));
+        const double lag = std::min(horizon_min, turn_deg / turn_rate_deg_per_min);
+        rest_min_ = horizon_min - lag;
+        if (!(lag > 0.0)) return;
+        chords_ = std::clamp(static_cast<int>(std::ceil(turn_deg / kArcChordDeg)), 1, kMaxChords);
+        dt_min_ = lag / chords_;
+        const double step = (turn_rad < 0.0 ? -1.0 : 1.0) * deg_to_rad(turn_rate_deg_per_min) * dt_min_;
+        const Eigen::Vector2d cs = small_angle_cos_sin(step);
+        // The first chord's mean velocity: the arc from heading h to h + step, over dt; each
+        // next chord is it rotated by one more step.
+        Eigen::Vector2d v = rotate(Eigen::Vector2d(cs.y(), 1.0 - cs.x()), own_dir) * (speed / step);
+        for (int k = 0; k < chords_; ++k) {
+            chord_[static_cast<std::size_t>(k)] = v;
+            v = rotate(v, cs);
+        }
+    }
+
+    // From the present heading to `heading_rad`.
+    OwnPath(const OwnShipState& own, double speed, double heading_rad,
+            double turn_rate_deg_per_min, double horizon_min) noexcept
+        : OwnPath(speed, unit(own.heading_rad), angle_diff_rad(heading_rad, own.heading_rad),
+                  unit(heading_rad), turn_rate_deg_per_min, horizon_min) {}
+
+    // Closest distance to a target at relative position `p` (nm) sailing `vt` (nm/min).
+    [[nodiscard]] double pass_nm(Eigen::Vector2d p, const Eigen::Vector2d& vt) const noexcept {
+        double closest = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < chords_; ++k) {
+            const Eigen::Vector2d w = vt - chord_[static_cast<std::size_t>(k)];
+            closest = std::min(closest, closest_on_segment(p, w, dt_min_));
+            p += dt_min_ * w;
+        }
+        return std::min(closest, closest_on_segment(p, vt - final_, rest_min_));
+    }
+
+private:
+    std::array<Eigen::Vector2d, kMaxChords> chord_{};
+    Eigen::Vector2d final_;
+    int chords_ = 0;
+    double dt_min_ = 0.0, rest_min_ = 0.0;
+};
+
 constexpr double kScoreTolerance = 0.05;
 // An alteration keeps its side while it scores within this of the best (one alteration, held).
 constexpr double kSideTolerance = 0.15;
-constexpr double kActThreshold = 0.5;
 // Below this best score no candidate passes beyond 0.6 nm (with the default pass distance
 // and safety radius): the navigator then maximises the predicted pass.
 constexpr double kSafeEnough = 0.2;
@@ -86,16 +161,8 @@ double ColregNavigator::predicted_pass_nm(const OwnShipState& own, double speed_
                                           double heading_rad, const Kinematics& target,
                                           double turn_rate_deg_per_min,
                                           double horizon_min) noexcept {
-    const double turn_deg = std::abs(rad_to_deg(angle_diff_rad(heading_rad, own.heading_rad)));
-    const double lag = std::min(horizon_min, turn_deg / turn_rate_deg_per_min);
-    const Eigen::Vector2d p = target.position_nm - own.kinematics.position_nm;
-    const Eigen::Vector2d w1 = target.velocity_nm_per_min - own.kinematics.velocity_nm_per_min;
-    const double first = closest_on_segment(p, w1, lag);
-    const Eigen::Vector2d v2(speed_nm_per_min * std::cos(heading_rad),
-                             speed_nm_per_min * std::sin(heading_rad));
-    const double second =
-        closest_on_segment(p + lag * w1, target.velocity_nm_per_min - v2, horizon_min - lag);
-    return std::min(first, second);
+    return OwnPath(own, speed_nm_per_min, heading_rad, turn_rate_deg_per_min, horizon_min)
+        .pass_nm(target.position_nm - own.kinematics.position_nm, target.velocity_nm_per_min);
 }
 
 double ColregNavigator::base_heading_rad(double psi_tk_rad) const noexcept {
@@ -135,12 +202,16 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
     // steering it does not engage the target again at once.
     const double clear_nm =
         std::max(settings_.pass_distance_nm, settings_.activation_dcpa_nm) + 0.5;
+    const OwnPath return_path(own, speed, own.return_heading_rad, turn_rate, horizon);
+    const auto return_pass_nm = [&](std::size_t i) {
+        return return_path.pass_nm(targets[i].position_nm - own.kinematics.position_nm,
+                                   targets[i].velocity_nm_per_min);
+    };
     bool return_clear = true;
     for (std::size_t i = 0; i < n && return_clear; ++i) {
         const Eigen::Vector2d rel = targets[i].position_nm - own.kinematics.position_nm;
         if (rel.norm() > settings_.detection_range_nm) continue;
-        return_clear = predicted_pass_nm(own, speed, own.return_heading_rad, targets[i],
-                                         turn_rate, horizon) >= clear_nm;
+        return_clear = return_pass_nm(i) >= clear_nm;
     }
 
     bool any_engaged = false, any_acting = false;
@@ -160,8 +231,7 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
             bool candidate = true;
             if (t.released) {
                 cls.risk_dcpa_nm = std::numeric_limits<double>::infinity();
-                candidate = predicted_pass_nm(own, speed, own.return_heading_rad, targets[i],
-                                              turn_rate, horizon) < settings_.pass_distance_nm;
+                candidate = return_pass_nm(i) < settings_.pass_distance_nm;
             }
             const Situation s = candidate ? classify(g, cls) : Situation::no_risk;
             if (s != Situation::no_risk) {
@@ -174,7 +244,7 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
         }
         if (!t.engaged) continue;
         t.decision = decide(t.situation, g.tcpa_min, g.range_nm, g.dcpa_nm);
-        if (t.decision.act >= kActThreshold) t.acting = true;
+        if (t.decision.act >= act_threshold) t.acting = true;
         any_engaged = true;
         any_acting = any_acting || t.acting;
         // The most urgent engaged target: the one closing soonest (ties: the nearer).
@@ -201,6 +271,22 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
         offset_rad_ = 0.0;
     }
     was_engaged_ = any_engaged;
+    for (std::size_t i = 0; i < n; ++i) {
+        ColregTarget& t = targets_[i];
+        if (t.engaged && std::isnan(t.origin_deg)) {
+            t.origin_deg = rad_to_deg(angle_diff_rad(own.heading_rad, reference_rad_));
+        }
+    }
+    // The side of alteration `a_deg` for target `t` (-1 starboard, +1 port, 0 within a degree
+    // of the heading it engaged on), and the rule base's acceptability of it.
+    const auto side_of = [](const ColregTarget& t, double a_deg) {
+        const double d = a_deg - t.origin_deg;
+        return d < -1.0 ? -1 : d > 1.0 ? 1 : 0;
+    };
+    const auto acceptability = [&](const ColregTarget& t, double a_deg) {
+        const int side = side_of(t, a_deg);
+        return side < 0 ? t.decision.starboard : side > 0 ? t.decision.port : 1.0;
+    };
 
     // Returning: every target acted for is past (range opening); the ship heads back
     // towards the track-keeping heading as far as the targets in range allow.
@@ -209,10 +295,11 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
     bool returning = any_acting;
     for (std::size_t i = 0; i < n; ++i) {
         ColregTarget& t = targets_[i];
-        if (t.acting && !t.past && t.geometry.tcpa_min <= 0.0) {
-            // Past: the range opens, and the return heading would pass it safely.
-            t.past = predicted_pass_nm(own, speed, own.return_heading_rad, targets[i], turn_rate,
-                                       horizon) >= settings_.pass_distance_nm;
+        if (t.engaged && !t.past && t.geometry.tcpa_min <= 0.0) {
+            // Past: the range opens, and (for a target acted for) the return heading would
+            // pass it safely. Latched, so that a target on a nearly parallel course, whose
+            // range opens and closes by turns, does not switch a side on and off.
+            t.past = !t.acting || return_pass_nm(i) >= settings_.pass_distance_nm;
         }
         if (t.acting && !t.past) returning = false;
     }
@@ -229,24 +316,34 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
                 min_size = std::max(min_size, targets_[i].decision.alteration_deg);
             }
         }
+        // One path per candidate; the trigonometry of the reference and the present heading
+        // is shared by all of them.
+        const Eigen::Vector2d own_dir = unit(own.heading_rad), reference_dir = unit(reference_rad_);
+        const double reference_turn = angle_diff_rad(reference_rad_, own.heading_rad);
+        const auto path_for = [&](double a_deg) {
+            const double a = deg_to_rad(a_deg);
+            double turn = reference_turn + a;  // both in [-pi, pi]: one wrap suffices
+            if (turn > pi) turn -= 2.0 * pi;
+            if (turn <= -pi) turn += 2.0 * pi;
+            return OwnPath(speed, own_dir, turn, rotate(reference_dir, unit(a)), turn_rate, horizon);
+        };
         const auto figures = [&](double a_deg) {
             Figures f;
-            const double heading = reference_rad_ + deg_to_rad(a_deg);
-            const Eigen::Vector2d v(speed * std::cos(heading), speed * std::sin(heading));
+            const Eigen::Vector2d v = speed * rotate(reference_dir, unit(deg_to_rad(a_deg)));
+            const OwnPath path = path_for(a_deg);
             for (std::size_t i = 0; i < n; ++i) {
                 if (!considered(i)) continue;
                 const ColregTarget& t = targets_[i];
                 // A target that is past no longer constrains the side or the size.
                 if (t.engaged && !t.past) {
-                    if (a_deg != 0.0) {
-                        f.acceptable = std::min(f.acceptable, a_deg < 0.0 ? t.decision.starboard : t.decision.port);
-                    }
+                    f.acceptable = std::min(f.acceptable, acceptability(t, a_deg));
                     const double closing = (targets[i].velocity_nm_per_min - v).norm();
                     f.resolves = std::min(f.resolves, 0.8 + 0.2 * std::clamp((closing - 0.05) / 0.1, 0.0, 1.0));
                 }
                 if (t.geometry.range_nm > settings_.detection_range_nm) continue;
-                f.pass_nm = std::min(f.pass_nm, predicted_pass_nm(own, speed, heading, targets[i],
-                                                                  turn_rate, horizon));
+                f.pass_nm = std::min(f.pass_nm, path.pass_nm(targets[i].position_nm -
+                                                                 own.kinematics.position_nm,
+                                                             targets[i].velocity_nm_per_min));
             }
             f.safe = 1.0 - danger(f.pass_nm);
             return f;
@@ -254,11 +351,24 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
         // Clears: on heading reference + a every target in range passes beyond the engagement
         // distance with a margin.
         const auto clears = [&](double a_deg) {
-            const double heading = reference_rad_ + deg_to_rad(a_deg);
+            const OwnPath path = path_for(a_deg);
             for (std::size_t i = 0; i < n; ++i) {
                 const Eigen::Vector2d rel = targets[i].position_nm - own.kinematics.position_nm;
                 if (rel.norm() > settings_.detection_range_nm) continue;
-                if (predicted_pass_nm(own, speed, heading, targets[i], turn_rate, horizon) < clear_nm) {
+                if (path.pass_nm(rel, targets[i].velocity_nm_per_min) < clear_nm) {
+                    return false;
+                }
+            }
+            return true;
+        };
+        // The return may not take a side that an engaged target not yet past rules out (a
+        // stand-on target on the port side: Rule 17(c), keep course rather than turn to port
+        // back towards the track).
+        const auto return_allowed = [&](double a_deg) {
+            for (std::size_t i = 0; i < n; ++i) {
+                const ColregTarget& t = targets_[i];
+                if (t.engaged && !t.past && considered(i) &&
+                    acceptability(t, a_deg) <= 0.0) {
                     return false;
                 }
             }
@@ -271,13 +381,13 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
             // Back towards the track-keeping heading as far as clears every target; else hold
             // the alteration while it stays safe.
             const double back_deg = rad_to_deg(angle_diff_rad(own.return_heading_rad, reference_rad_));
-            if (clears(back_deg)) {
+            if (clears(back_deg) && return_allowed(back_deg)) {
                 alteration_deg_ = back_deg;
                 decided = true;
             } else {
                 const double step = settings_.candidate_step_deg * (back_deg > alteration_deg_ ? 1.0 : -1.0);
                 for (double a = back_deg - step; (a - alteration_deg_) * step > 0.0; a -= step) {
-                    if (clears(a)) {
+                    if (clears(a) && return_allowed(a)) {
                         alteration_deg_ = a;
                         decided = true;
                         break;
@@ -303,6 +413,17 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
                 if (figs.back().acceptable > 0.0) best = std::max(best, figs.back().score());
             }
             const double side = alteration_deg_ > 0.0 ? 1.0 : alteration_deg_ < 0.0 ? -1.0 : 0.0;
+            // When no candidate is safe enough, the side already taken is kept while some
+            // alteration on it still passes at the safety radius: swapping sides in the middle
+            // of a turn costs the turn made so far, and a ship swinging from one side to the
+            // other (Rule 8: one alteration, readily apparent) is what puts it across a bow.
+            bool hold_side = false;
+            if (best < kSafeEnough && side != 0.0) {
+                for (std::size_t k = 0; k < cand.size() && !hold_side; ++k) {
+                    hold_side = cand[k] * side > 0.0 && figs[k].acceptable > 0.0 &&
+                                figs[k].pass_nm >= safety_radius_nm_;
+                }
+            }
             double chosen = alteration_deg_, chosen_key = std::numeric_limits<double>::infinity();
             const bool keep = in_force && current.score() >= best - kSideTolerance && best >= kSafeEnough;
             for (std::size_t k = 0; k < cand.size() && !keep; ++k) {
@@ -312,7 +433,8 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
                 double key = 0.0;
                 if (best < kSafeEnough) {
                     // No candidate is safe enough: get as far off as possible, changing side
-                    // only for a clearly wider pass.
+                    // only for a clearly wider pass, and not while the side taken still clears.
+                    if (hold_side && a * side <= 0.0) continue;
                     key = -f.pass_nm + (side != 0.0 && a * side < 0.0 ? 0.2 : 0.0);
                 } else if (f.score() < best - (a * side > 0.0 ? kSideTolerance : kScoreTolerance)) {
                     continue;
@@ -337,6 +459,23 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
     const double max_step = deg_to_rad(settings_.colreg_offset_rate_deg_per_min) * dt_min;
     offset_rad_ += std::clamp(target_rad - offset_rad_, -max_step, max_step);
     out.offset_rad = offset_rad_;
+    // Why the applied offset points to port, for the sweep's account of port alterations: the
+    // worst acceptability, among the engaged targets still ahead, of the offset's side seen
+    // from each target's own origin.
+    const double offset_deg = rad_to_deg(offset_rad_);
+    if (!returning && offset_deg > 0.0) {
+        double port_ok = 1.0, commanded_ok = 1.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const ColregTarget& t = targets_[i];
+            if (!t.engaged || t.past || !(all_targets || static_cast<int>(i) == out.selected)) continue;
+            if (side_of(t, offset_deg) > 0) port_ok = std::min(port_ok, t.decision.port);
+            commanded_ok = std::min(commanded_ok, acceptability(t, alteration_deg_));
+        }
+        out.port_reason = port_ok >= 0.5            ? PortReason::allowed
+                          : commanded_ok >= 0.5     ? PortReason::ramping
+                          : port_ok <= 0.0          ? PortReason::ruled_out
+                                                    : PortReason::last_resort;
+    }
     const double max_w = settings_.engagement_rate_per_min * dt_min;
     engagement_ += std::clamp((any_engaged ? 1.0 : 0.0) - engagement_, -max_w, max_w);
     out.engagement = engagement_;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -25,9 +26,14 @@ struct ColregTarget {
     Situation situation = Situation::no_risk;  ///< fixed from engagement to release
     bool engaged = false;                    ///< classified with a risk of collision, not yet released
     bool acting = false;                     ///< the rule base said act (latched until release)
-    bool past = false;                       ///< acted for, and the range opened since (latched)
+    bool past = false;                       ///< the range opened (and, if acted for, the return heading clears it); latched
     ColregDecision decision;                 ///< the rule base's last output
     bool released = false;                   ///< released at least once (it engages again only closer)
+    /// The own heading when the target engaged, relative to the reference course (deg,
+    /// positive to port; NaN until set): the target's sides count from it, so that a target
+    /// engaging while an alteration is in force sees a turn back towards the track as the
+    /// turn to port (or starboard) that it is.
+    double origin_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// What the navigator needs besides the targets at one outer step.
@@ -47,8 +53,9 @@ struct OwnShipState {
 /// (every `candidate_step_deg` up to +-`max_alteration_deg`) are scored with the fuzzy conjunction (minimum) of
 /// - safe(a) = 1 - max over all targets in range of the danger of the predicted closest pass
 ///   (1 at or inside the safety radius, 0 at `pass_distance_nm` or beyond), the own ship first
-///   turning at `predicted_turn_rate_deg_per_min`, then holding a;
-/// - acceptable(a) = min over engaged targets of the rule base's acceptability of a's side
+///   turning along a circular arc at `predicted_turn_rate_deg_per_min`, then holding a;
+/// - acceptable(a) = min over engaged targets not yet past of the rule base's acceptability
+///   of a's side, seen from the heading the ship had when the target engaged (its origin)
 ///   (the `all_targets` combination; `most_threatening` counts only the most urgent target);
 /// - resolves(a) = 0.8 + 0.2 ramp(|relative velocity after the turn|, 0.05 -> 0.15 nm/min) for
 ///   each engaged target (minimum): an alteration that runs parallel to a target of the same
@@ -64,6 +71,10 @@ public:
     /// Throws `fuzzy::Error` if the engine lacks one of them.
     ColregNavigator(fuzzy::Engine engine, CollisionAvoidanceSettings settings,
                     std::size_t target_count, double safety_radius_nm);
+
+    /// The rule base's `act` output at or above this means "alter course now" (and, for a
+    /// stand-on target, marks the action point that `mvff bench` judges by).
+    static constexpr double act_threshold = 0.5;
 
     /// True if `engine` has the variables of a COLREG rule base (an input "situation").
     [[nodiscard]] static bool is_colreg_engine(const fuzzy::Engine& engine) noexcept;
@@ -87,8 +98,10 @@ public:
     /// rate limit); 0 when none.
     [[nodiscard]] double alteration_deg() const noexcept { return alteration_deg_; }
 
-    /// Closest predicted distance (nm) to `target` if the own ship, from `own`, turns to
-    /// `heading_rad` at `turn_rate_deg_per_min` and then holds it, within `horizon_min`.
+    /// Closest predicted distance (nm) to `target` (straight motion) if the own ship, from
+    /// `own`, turns to `heading_rad` at `turn_rate_deg_per_min` along a circular arc at
+    /// `speed_nm_per_min` (flown as chords of at most 20 deg) and then holds it, within
+    /// `horizon_min`.
     [[nodiscard]] static double predicted_pass_nm(const OwnShipState& own, double speed_nm_per_min,
                                                   double heading_rad, const Kinematics& target,
                                                   double turn_rate_deg_per_min,
