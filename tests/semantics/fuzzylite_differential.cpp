@@ -8,7 +8,8 @@
 //
 // Engine k of seed S is generated from (S, k) alone, so `--seed S --engine K` replays one
 // engine. A disagreement is minimised (rules, blocks and rows dropped while it persists) and
-// written to DIR as disagreement_<seed>_<k>.fll and .fld, with a .txt saying what differed.
+// written to DIR as disagreement_<seed>_<k>.fll and .fld (the rows with fuzzylite's outputs, as
+// long_run_disagreements/ keeps them), with a .txt saying what differed.
 
 #include <chrono>
 #include <cstdint>
@@ -57,6 +58,7 @@ struct Outcome {
     std::string message;        ///< what differed first
     std::size_t row = 0;        ///< the first row that differed
     bool differs = false;
+    std::vector<std::vector<double>> theirs;  ///< fuzzylite's outputs per row, when it ran
 };
 
 Outcome compare(const GeneratedEngine& generated, const std::vector<std::vector<double>>& rows, const Options& options) {
@@ -81,6 +83,7 @@ Outcome compare(const GeneratedEngine& generated, const std::vector<std::vector<
         outcome.message = "fuzzylite failed: " + theirs.error;
         return outcome;
     }
+    outcome.theirs = theirs.outputs;
     fuzzy::Workspace workspace = engine->make_workspace();
     std::vector<double> ours(outputs);
     for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -150,9 +153,22 @@ void write_disagreement(const GeneratedEngine& engine, const std::vector<std::ve
     std::filesystem::create_directories(options.out);
     const std::string stem = options.out + "/disagreement_" + options.seed + "_" + std::to_string(k);
     fuzzy::test::write_file(stem + ".fll", engine.fll());
+    // As fuzzylite writes an FLD: a header naming the inputs and outputs, then each row's
+    // inputs (exact) and fuzzylite's outputs, which test_long_run_disagreements.cpp replays.
+    // Without fuzzylite's outputs (it failed, or our reader refused the file), inputs only.
+    const bool with_outputs = outcome.theirs.size() >= rows.size();
     std::string table;
-    for (const auto& row : rows) {
+    for (const auto& v : engine.inputs) table.append(table.empty() ? "" : " ").append(v.name);
+    if (with_outputs) {
+        for (const auto& v : engine.outputs) table.append(" ").append(v.name);
+    }
+    table += '\n';
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        const auto& row = rows[r];
         for (std::size_t i = 0; i < row.size(); ++i) table.append(i ? " " : "").append(fuzzy::test::exact_text(row[i]));
+        if (with_outputs) {
+            for (const double value : outcome.theirs[r]) table.append(" ").append(fuzzy::test::exact_text(value));
+        }
         table += '\n';
     }
     fuzzy::test::write_file(stem + ".fld", table);

@@ -22,4 +22,10 @@ double BellTerm::membership(double x) const noexcept {
 
 std::vector<double> BellTerm::parameters() const { return {center_, width_, slope_}; }
 
+double BellTerm::fuzzylite_membership(double x) const noexcept {
+    // fuzzylite's expression, in its order (height times the ratio, not divided by).
+    if (std::isnan(x)) return x;
+    return height() * (1.0 / (1.0 + std::pow(std::abs((x - center_) / width_), 2.0 * slope_)));
+}
+
 }  // namespace fuzzy

@@ -35,13 +35,8 @@ std::vector<double> ConcaveTerm::parameters() const { return {inflection_, end_}
 // fuzzylite's epsilon (a degree within 1e-6 of `end` reads the full height); kept as is to
 // give fuzzylite's numbers.
 double ConcaveTerm::tsukamoto(double degree, double, double) const noexcept {
-    const bool rising = inflection_ < end_ || detail::fuzzylite_equal(inflection_, end_);
-    double mu = height();
-    if (!detail::fuzzylite_equal(degree, end_)) {
-        if (rising && degree < end_) mu = height() * (end_ - inflection_) / (2.0 * end_ - inflection_ - degree);
-        if (!rising && degree > end_) mu = height() * (inflection_ - end_) / (inflection_ - 2.0 * end_ + degree);
-    }
-    return (inflection_ - end_) / mu + 2.0 * end_ - inflection_;
+    // fuzzylite inverts through its own membership of the degree (NaN stays NaN).
+    return (inflection_ - end_) / fuzzylite_membership(degree) + 2.0 * end_ - inflection_;
 }
 
 double ConcaveTerm::fuzzylite_membership(double x) const noexcept {

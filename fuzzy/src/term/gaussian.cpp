@@ -22,4 +22,10 @@ double GaussianTerm::membership(double x) const noexcept {
 
 std::vector<double> GaussianTerm::parameters() const { return {mean_, standard_deviation_}; }
 
+double GaussianTerm::fuzzylite_membership(double x) const noexcept {
+    // fuzzylite's expression, in its order: it rounds differently from ours above.
+    if (std::isnan(x)) return x;
+    return height() * std::exp((-(x - mean_) * (x - mean_)) / (2.0 * standard_deviation_ * standard_deviation_));
+}
+
 }  // namespace fuzzy

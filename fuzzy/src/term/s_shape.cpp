@@ -41,10 +41,12 @@ std::vector<double> SShapeTerm::parameters() const { return {start_, end_}; }
 // fuzzylite 6: the two candidate inverses of the quadratic halves, keeping the one whose
 // membership is nearer the degree (the second when they tie or either is NaN).
 double SShapeTerm::tsukamoto(double degree, double, double) const noexcept {
-    const double span2 = (end_ - start_) * (end_ - start_);
-    const double first = start_ + std::sqrt(0.5 * degree * span2);
-    const double second = end_ + std::sqrt(-0.5 * (degree - 1.0) * span2);
-    return std::abs(degree - membership(first)) < std::abs(degree - membership(second)) ? first : second;
+    // fuzzylite's expressions in its order of operations (the roots round as its do).
+    const double difference = end_ - start_;
+    const double first = start_ + std::sqrt(0.5 * degree * difference * difference);
+    const double second = end_ + std::sqrt(-0.5 * (degree - 1.0) * difference * difference);
+    // fuzzylite picks the root by its own membership (its 1e-6 comparisons), so do we.
+    return std::abs(degree - fuzzylite_membership(first)) < std::abs(degree - fuzzylite_membership(second)) ? first : second;
 }
 
 double SShapeTerm::fuzzylite_membership(double x) const noexcept {

@@ -22,4 +22,12 @@ double SigmoidProductTerm::membership(double x) const noexcept {
 
 std::vector<double> SigmoidProductTerm::parameters() const { return {left_, rising_, falling_, right_}; }
 
+double SigmoidProductTerm::fuzzylite_membership(double x) const noexcept {
+    // fuzzylite's expression, in its order: one division by the product of the denominators.
+    if (std::isnan(x)) return x;
+    const double a = 1.0 + std::exp(-rising_ * (x - left_));
+    const double b = 1.0 + std::exp(-falling_ * (x - right_));
+    return height() * 1.0 / (a * b);
+}
+
 }  // namespace fuzzy

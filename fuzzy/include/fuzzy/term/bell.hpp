@@ -19,6 +19,8 @@ public:
 
     [[nodiscard]] std::string_view type_name() const noexcept override { return "Bell"; }
     [[nodiscard]] double membership(double x) const noexcept override;
+    /// fuzzylite 6's membership: the same function in its order of operations, NaN for NaN.
+    [[nodiscard]] double fuzzylite_membership(double x) const noexcept override;
     [[nodiscard]] std::vector<double> parameters() const override;
     [[nodiscard]] double center() const noexcept { return center_; }
     [[nodiscard]] double width() const noexcept { return width_; }

@@ -19,6 +19,8 @@ public:
 
     [[nodiscard]] std::string_view type_name() const noexcept override { return "Gaussian"; }
     [[nodiscard]] double membership(double x) const noexcept override;
+    /// fuzzylite 6's membership: the same function in its order of operations (the last bits differ, and a norm that switches at 1e-6 of 1 can turn them into a different answer), NaN for NaN.
+    [[nodiscard]] double fuzzylite_membership(double x) const noexcept override;
     [[nodiscard]] std::vector<double> parameters() const override;
     [[nodiscard]] double mean() const noexcept { return mean_; }
     [[nodiscard]] double standard_deviation() const noexcept { return standard_deviation_; }

@@ -19,6 +19,8 @@ public:
 
     [[nodiscard]] std::string_view type_name() const noexcept override { return "SigmoidProduct"; }
     [[nodiscard]] double membership(double x) const noexcept override;
+    /// fuzzylite 6's membership: the same function in its order of operations (one division by the product of the two denominators), NaN for NaN.
+    [[nodiscard]] double fuzzylite_membership(double x) const noexcept override;
     [[nodiscard]] std::vector<double> parameters() const override;
     [[nodiscard]] double left() const noexcept { return left_; }
     [[nodiscard]] double rising() const noexcept { return rising_; }
