@@ -127,12 +127,14 @@ TEST_CASE("fis cli: a FIS file's own names work wherever a variable is named", "
 TEST_CASE("fis cli: --format fis-fuzzylite gives fuzzylite's numbers for its hybrid tipper", "[fis][cli][fuzzylite]") {
     const std::string tipper = std::string(FUZZY_FLL_EXAMPLES_DIR) + "/hybrid/tipper.fis";
     // A row of fuzzylite's hybrid/tipper.fld: service 3.548387097, food 6.129032258 give
-    // mTip 13.551156560 (Centroid, 100 midpoints) and tsTip 12.748635804 (WeightedAverage).
+    // mTip 13.551156560 (Centroid, 100 midpoints). Its FLL twin's tsTip is 12.748635804
+    // (WeightedAverage), but fuzzylite's FIS importer gives tsTip the file's Centroid over
+    // flat Constant sets: `fuzzylite -i tipper.fis -if fis` prints 15.000000000.
     const RunResult eval = fuzzy_tool({"eval", tipper, "--format", "fis-fuzzylite", "service=3.548387097",
                                        "food=6.129032258", "--decimals", "9"});
     INFO(eval.err);
     REQUIRE(eval.status == 0);
-    CHECK(eval.out == "mTip = 13.551156560\ntsTip = 12.748635804\n");
+    CHECK(eval.out == "mTip = 13.551156560\ntsTip = 15.000000000\n");
     const RunResult matlab = fuzzy_tool({"eval", tipper, "service=3.5", "food=6.1"});
     CHECK(matlab.status == 2);
     CHECK(contains(matlab.err, "tipper.fis:5:6: Type='hybrid' is fuzzylite's extension of FIS"));

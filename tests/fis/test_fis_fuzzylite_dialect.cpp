@@ -56,23 +56,30 @@ const std::string kHybrid = fis("hybrid", "centroid", 1, 2, 4,
 
 }  // namespace
 
-TEST_CASE("fis dialect: Type='hybrid' mixes a Mamdani and a Takagi-Sugeno output", "[fis][fuzzylite]") {
+TEST_CASE("fis dialect: Type='hybrid' gives every output DefuzzMethod, as fuzzylite's importer does", "[fis][fuzzylite]") {
     CHECK(error_of(kHybrid, {}) ==
           "t.fis:3:6: Type='hybrid' is fuzzylite's extension of FIS; read the file in fuzzylite's dialect "
           "(FisOptions::fuzzylite_dialect, fuzzy --format fis-fuzzylite)");
     const fuzzy::Engine engine = fuzzy::load_fis_from_string(kHybrid, "t.fis", dialect());
-    CHECK(engine.type() == fuzzy::EngineType::hybrid);
     CHECK(engine.outputs()[0].defuzzifier->type_name() == "Centroid");
     CHECK(engine.outputs()[0].defuzzifier->resolution() == 100);
-    CHECK(engine.outputs()[1].defuzzifier->type_name() == "WeightedAverage");
+    // fuzzylite's importer ignores Type and gives s the file's Centroid too, under which a
+    // Constant term is flat at its value: lo's set is min(0.2, 0.75) = 0.2 everywhere, hi's
+    // min(0.8, 0.25) = 0.25, their max 0.25 everywhere, so the centroid is the middle, 0.5,
+    // whatever x (fuzzylite: `fuzzylite -i t.fis` gives 0.5; the weighted average would be 0.35).
+    CHECK(engine.outputs()[1].defuzzifier->type_name() == "Centroid");
     const std::vector<double> y = engine.evaluate(std::vector<double>{0.25});
-    // s: (0.75 * 0.2 + 0.25 * 0.8) / (0.75 + 0.25) = 0.35. (fuzzylite's own importer gives s
-    // DefuzzMethod's Centroid, under which a Constant term is flat: 0.5 whatever x.)
-    CHECK(y[1] == Approx(0.35).epsilon(1e-15));
+    CHECK(y[1] == Approx(0.5).margin(1e-12));
+    CHECK(engine.evaluate(std::vector<double>{0.9})[1] == Approx(0.5).margin(1e-12));
     // m: the max of lo clipped at 0.75 and hi clipped at 0.25 over [0, 1], sampled at 100
     // midpoints: the centroid lies left of the middle.
     CHECK(y[0] > 0.3);
     CHECK(y[0] < 0.5);
+    // A 'linear' MF there would be a flat set at its crisp value to fuzzylite, which a
+    // membership function of x cannot be here: refused, not given another meaning.
+    std::string linear = kHybrid;
+    linear.replace(linear.find("'constant',[0.2]"), 16, "'linear',[0 0.2]");
+    CHECK_THAT(error_of(linear, dialect()), Contains("'linear' MFs are Sugeno consequents"));
 }
 
 TEST_CASE("fis dialect: Type='tsukamoto' and monotonic weighted outputs", "[fis][fuzzylite]") {
@@ -154,21 +161,28 @@ TEST_CASE("fis dialect: the codes .01 (seldom) and 0.99 (any), and rules fuzzyli
     CHECK(error_of(fis("sugeno", "wtaver", 2, 1, 1, body + "1.07 1, 1 (1) : 1\n"), dialect()) ==
           "t.fis:32:1: fuzzylite's FIS reading has no hedge for .07; it knows .01 (seldom), .05 (somewhat), "
           ".20 (very), .30 (extremely), .40 (very very) and 0.99 (any)");
-    CHECK(error_of(fis("sugeno", "wtaver", 2, 1, 1, body + "0 0, 1 (1) : 1\n"), dialect()) ==
-          "t.fis:32:1: a rule needs at least one nonzero antecedent index (0 means 'any term'); fuzzylite's FIS "
-          "export writes rules on chained outputs so, without their antecedents: read its FLL or FCL twin instead");
+    // fuzzylite's export of a chained engine writes rules without antecedents; its importer
+    // cannot load them and never fires them, and the dialect drops them so.
+    const fuzzy::EngineDefinition emptied =
+        fuzzy::read_fis(fis("sugeno", "wtaver", 2, 1, 3, body + "1 0, 1 (1) : 1\n0 0, 1 (1) : 1\n1 1, 0 (1) : 1\n"), "t.fis",
+                        dialect());
+    CHECK(emptied.rule_blocks[0].rules == std::vector<std::string>{"if a is lo then o is c"});
+    CHECK(error_of(fis("sugeno", "wtaver", 2, 1, 1, body + "0 0, 1 (1) : 1\n"), {}) ==
+          "t.fis:32:1: a rule needs at least one nonzero antecedent index (0 means 'any term')");
 }
 
 TEST_CASE("fis dialect: the writer writes what the dialect reads back, and MATLAB's refuses it", "[fis][fuzzylite][roundtrip]") {
-    const fuzzy::Engine hybrid = fuzzy::load_fis_from_string(kHybrid, "t.fis", dialect());
-    const std::string written = fuzzy::to_fis(hybrid, dialect());
-    CHECK_THAT(written, Contains("Type='hybrid'"));
+    // Read as fuzzylite reads it, kHybrid has two integrating outputs, one of Constant terms.
+    const fuzzy::Engine flat = fuzzy::load_fis_from_string(kHybrid, "t.fis", dialect());
+    const std::string written = fuzzy::to_fis(flat, dialect());
+    CHECK_THAT(written, Contains("Type='mamdani'"));
     CHECK_THAT(written, Contains("MF1='lo':'rampmf',[1 0]"));
+    CHECK_THAT(written, Contains("MF1='lo':'constant',[0.2]"));
     const fuzzy::Engine again = fuzzy::load_fis_from_string(written, "w.fis", dialect());
     for (const double x : {0.0, 0.1, 0.25, 0.5, 0.9, 1.0}) {
-        CHECK(again.evaluate(std::vector<double>{x}) == hybrid.evaluate(std::vector<double>{x}));
+        CHECK(again.evaluate(std::vector<double>{x}) == flat.evaluate(std::vector<double>{x}));
     }
-    CHECK_THAT(error_of(written, {}), Contains("Type='hybrid' is fuzzylite's extension of FIS"));
+    CHECK_THAT(error_of(written, {}), Contains("'constant' MFs are Sugeno consequents"));
     const auto write_error = [](const fuzzy::Engine& engine, bool fuzzylite) -> std::string {
         try {
             (void)fuzzy::to_fis(engine, fuzzylite ? dialect() : fuzzy::FisOptions{});
@@ -177,6 +191,18 @@ TEST_CASE("fis dialect: the writer writes what the dialect reads back, and MATLA
         }
         return "no error";
     };
+    // A hybrid engine (a weighted output beside an integrating one) has no FIS: fuzzylite's
+    // importer would integrate its weighted output.
+    const fuzzy::Engine hybrid = fuzzy::load_engine_from_string(R"({"name": "h", "inputs": [
+        {"name": "x", "range": [0, 1], "terms": [{"name": "lo", "type": "Ramp", "parameters": [1, 0]}]}],
+      "outputs": [{"name": "m", "range": [0, 1], "defuzzifier": {"type": "Centroid", "resolution": 100},
+                   "terms": [{"name": "lo", "type": "Triangle", "parameters": [0, 0, 1]}]},
+                  {"name": "s", "range": [0, 1], "defuzzifier": {"type": "WeightedAverage"},
+                   "terms": [{"name": "lo", "type": "Constant", "parameters": [0.2]}]}],
+      "rule_blocks": [{"rules": ["if x is lo then m is lo and s is lo"]}]})");
+    CHECK_THAT(write_error(hybrid, true),
+               Contains("cannot write as FIS: Mamdani and Sugeno outputs in one engine ('m' and 's'): fuzzylite's FIS "
+                        "importer gives every output the file's DefuzzMethod"));
     CHECK_THAT(write_error(hybrid, false),
                Contains("cannot write as FIS: Mamdani and Sugeno outputs in one engine ('m' and 's'): a FIS has one Type "
                         "(fuzzylite's dialect has 'hybrid')"));

@@ -375,7 +375,7 @@ TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[
     std::size_t by_matlab = 0;     // read by MATLAB's rules, match
     std::size_t by_fuzzylite = 0;  // need fuzzylite's dialect, match in it
     std::size_t differing = 0;     // load by MATLAB's rules as other engines
-    std::size_t chained = 0;       // fuzzylite's export lost their antecedents
+    std::size_t chained = 0;       // mean other engines than their FLL twins to fuzzylite's importer
     for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
         if (entry.path().extension() != ".fis") continue;
         if (entry.path().string().find("/original/") != std::string::npos) continue;
@@ -429,11 +429,12 @@ TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[
                                std::string::npos;
         const bool lossy = refusal.find("a rule needs at least one nonzero antecedent index") != std::string::npos;
         CHECK((refusal.empty() || extension || lossy || refusal.find("'dsigmf' is max(0, min(1, s1 - s2))") != std::string::npos));
-        if (lossy) {
-            // No reading brings back what the export dropped; the dialect says where to look.
-            CHECK_THROWS_WITH(fuzzy::load_fis(entry.path(), as_fuzzylite),
-                              Catch::Matchers::Contains("fuzzylite's FIS export writes rules on chained outputs so, without "
-                                                        "their antecedents: read its FLL or FCL twin instead"));
+        // No reading brings back what fuzzylite's export dropped (the antecedents of chained
+        // rules), and its importer integrates a hybrid file's Sugeno outputs: read in the
+        // dialect these files are what fuzzylite computes from them, not their FLL twins,
+        // which tests/semantics/test_fuzzylite_examples.cpp checks against the fuzzylite tool.
+        if (lossy || name.starts_with("hybrid/")) {
+            (void)fuzzy::load_fis(entry.path(), as_fuzzylite);
             ++chained;
             continue;
         }
@@ -465,8 +466,8 @@ TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[
     }
     CHECK(by_matlab == 8);
     CHECK(differing == 2);
-    CHECK(by_fuzzylite == 7);  // the two above, AllTerms, hybrid/tipper, hybrid/ObstacleAvoidance, tsukamoto, approximation
-    CHECK(chained == 3);
+    CHECK(by_fuzzylite == 5);  // the two above, AllTerms, tsukamoto, approximation
+    CHECK(chained == 5);       // Laundry, SimpleDimmerChained, SimpleDimmerInverse, the two hybrid ones
 }
 #endif
 

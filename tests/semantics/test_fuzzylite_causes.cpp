@@ -156,6 +156,26 @@ TEST_CASE("semantics: NaN inputs reach fuzzylite's terms, Op::min lets the other
     CHECK(engine.with_semantics(fuzzy::Semantics::own).evaluate(std::vector<double>{kNaN, 5})[0] == 0.25);
 }
 
+TEST_CASE("semantics: fuzzylite integrates a Constant term as a flat set; own semantics refuses it",
+          "[semantics][fuzzylite]") {
+    // What fuzzylite's FIS importer makes of a 'hybrid' file's Sugeno outputs (the file's
+    // DefuzzMethod): Constant::membership is its value whatever x. Here the set is
+    // max(min(0.1, 0.8), min(1 - x, 0.2)) on 100 midpoints of [0, 1]; its centroid by hand
+    // (a Python sum) is 0.46577027027027..., fuzzylite 6 prints 0.46577027027027040.
+    const std::string fll = "Engine: e\n" + inputs(1) + mamdani("Centroid 100", {"c Constant 0.1", "t Triangle 0 0 1"}) +
+                            block({"if a is r then y is c", "if a is not r then y is t"}, "Minimum", "Maximum", "Minimum");
+    const fuzzy::Engine engine = fuzzy::load_fll_from_string(fll, "flat.fll");
+    CHECK(engine.evaluate(std::vector<double>{8})[0] == Approx(0.46577027027027040).margin(1e-15));
+    CHECK_THROWS_WITH(engine.with_semantics(fuzzy::Semantics::own),
+                      Catch::Matchers::Contains("term 'c' is a Constant but output 'y' uses Centroid"));
+#ifdef FUZZY_FUZZYLITE_PATH
+    const fuzzy::test::FuzzyliteRun run = fuzzy::test::run_fuzzylite(FUZZY_FUZZYLITE_PATH, fll, {{8.0}}, 1, "flat");
+    INFO(run.error);
+    REQUIRE(run.ok);
+    CHECK(run.outputs[0][0] == Approx(0.46577027027027040).margin(1e-15));
+#endif
+}
+
 #ifdef FUZZY_FUZZYLITE_PATH
 TEST_CASE("semantics: the hard-coded values are what the fuzzylite tool computes", "[semantics][oracle]") {
     for (const Case& c : cases()) {

@@ -122,13 +122,11 @@ TEST_CASE("fuzzylite's examples agree with the fuzzylite tool within 1e-9, in FL
             ++compared;
         }
     }
-    // Every FLL and FCL file agrees. Of the FIS twins, two hybrid ones mean something else to
-    // fuzzylite's FIS importer than their FLL twins do (it gives their Sugeno outputs
-    // DefuzzMethod's Centroid over Constant terms; --format fis-fuzzylite keeps them weighted,
-    // docs/formats.md), and some cannot be read: fuzzylite's FIS export of chained rules
-    // writes them without antecedents.
-    CHECK(differing == std::vector<std::string>{"hybrid/ObstacleAvoidance.fis", "hybrid/tipper.fis"});
-    CHECK(refused == std::vector<std::string>{"mamdani/Laundry.fis", "mamdani/SimpleDimmerChained.fis",
-                                              "mamdani/SimpleDimmerInverse.fis"});
-    CHECK(compared + refused.size() == 18 + 18 + 18);
+    // Every file agrees, the FIS twins read as fuzzylite's importer reads them: the hybrid ones'
+    // Sugeno outputs take the file's DefuzzMethod (Centroid over flat Constant sets, not their
+    // FLL twins' weighted average), and the rules that fuzzylite's FIS export of a chained
+    // engine writes without antecedents are dropped, as fuzzylite drops them (docs/formats.md).
+    CHECK(differing.empty());
+    CHECK(refused.empty());
+    CHECK(compared == 18 + 18 + 18);
 }

@@ -175,6 +175,10 @@ public:
             const bool weighted = output.defuzzifier->is_weighted();
             const bool tsukamoto =
                 weighted && static_cast<const WeightedDefuzzifier&>(*output.defuzzifier).mode() == WeightedMode::tsukamoto;
+            // fuzzylite integrates a Constant term as the flat set at its value (its FIS
+            // importer gives a 'hybrid' file's Sugeno outputs the file's DefuzzMethod), so a
+            // fuzzylite-semantics engine may have them; the library's own refuses them.
+            const bool fuzzylite_constant_set = !weighted && definition_.semantics == Semantics::fuzzylite;
             for (std::size_t t = 0; t < output.terms.size(); ++t) {
                 if (tsukamoto) {
                     if (!output.terms[t].shape->is_monotonic()) {
@@ -183,7 +187,8 @@ public:
                                  std::string(output.terms[t].shape->type_name()) + " but output '" + output.name +
                                  "' uses Tsukamoto inference, which needs monotonic terms (Concave, Ramp, Sigmoid, SShape, ZShape)");
                     }
-                } else if (output.terms[t].shape->is_sugeno() != weighted) {
+                } else if (output.terms[t].shape->is_sugeno() != weighted &&
+                           !(fuzzylite_constant_set && output.terms[t].shape->type_name() == "Constant")) {
                     fail(pointer + "/terms/" + std::to_string(t),
                          "term '" + output.terms[t].name + "' is a " +
                              std::string(output.terms[t].shape->type_name()) + " but output '" +

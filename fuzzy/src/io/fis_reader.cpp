@@ -577,8 +577,18 @@ private:
                 output.defuzzifier = sum ? std::shared_ptr<const Defuzzifier>(std::make_shared<WeightedSum>(WeightedMode::tsukamoto))
                                          : std::make_shared<WeightedAverage>(WeightedMode::tsukamoto);
             } else if (kind == OutputKind::takagi_sugeno && !weighted_type) {
-                // A hybrid file's Sugeno output: fuzzylite's default for Takagi-Sugeno.
-                output.defuzzifier = std::make_shared<WeightedAverage>(WeightedMode::takagi_sugeno);
+                // A hybrid file's Sugeno output. fuzzylite's importer gives every output the
+                // file's DefuzzMethod and AggMethod, so it integrates Constant terms as flat
+                // sets at their values (fuzzylite semantics allows that). It would integrate
+                // Linear and Function terms at their crisp values too, which no membership
+                // function of x here is: refused rather than given another meaning.
+                for (const RawMf& mf : raw.mfs) {
+                    if (mf.type == "constant") continue;
+                    fail(mf.type_at, "'" + mf.type + "' MFs are Sugeno consequents, and fuzzylite's importer gives a 'hybrid' "
+                                     "file's outputs its DefuzzMethod: it integrates them as flat sets at their crisp "
+                                     "values, which this library does not (write the engine as FLL)");
+                }
+                output.defuzzifier = defuzzifier;
             } else {
                 output.defuzzifier = defuzzifier;
             }
@@ -587,7 +597,17 @@ private:
             }
             definition.outputs.push_back(std::move(output));
         }
+        const auto all_zero = [](const std::vector<double>& codes) {
+            return std::all_of(codes.begin(), codes.end(), [](double code) { return code == 0.0; });
+        };
         for (const RawRule& raw : rules_) {
+            // fuzzylite's importer cannot load a rule without antecedent (its exporter writes
+            // rules on chained outputs so) or consequent, keeps it unloaded, and never fires it.
+            if (options_.fuzzylite_dialect && raw.antecedents.size() == definition.inputs.size() &&
+                raw.consequents.size() == definition.outputs.size() &&
+                (all_zero(raw.antecedents) || all_zero(raw.consequents))) {
+                continue;
+            }
             block.rules.push_back(rule_text(raw, definition, weighted_type));
             block.rule_locations.push_back("line " + std::to_string(raw.where.line));
         }
@@ -725,7 +745,10 @@ private:
         const std::size_t input_count = names.inputs.size();
         const bool sugeno_term = known->ours == "Constant" || known->ours == "Linear";
         const bool sugeno_output = output && kind == OutputKind::takagi_sugeno;
-        if (sugeno_term && !sugeno_output) {
+        // fuzzylite's importer ignores Type: an integrating output may have 'constant' MFs,
+        // which it integrates as flat sets at their values (fuzzylite semantics does the same).
+        const bool flat_set = options_.fuzzylite_dialect && output && known->ours == "Constant";
+        if (sugeno_term && !sugeno_output && !flat_set) {
             fail(mf.type_at, "'" + mf.type + "' MFs are Sugeno consequents: they belong to outputs of Type='sugeno' only");
         }
         if (!sugeno_term && known->ours != "Function" && sugeno_output) {

@@ -175,7 +175,13 @@ private:
             }
         }
         if (weighted == nullptr) return "mamdani";
-        if (integrating != nullptr) return "hybrid";
+        if (integrating != nullptr) {
+            // fuzzylite's FIS importer gives every output the file's DefuzzMethod: beside an
+            // integrating output, a weighted one would be read back as another engine.
+            refuse("Mamdani and Sugeno outputs in one engine ('" + integrating->name + "' and '" + weighted->name +
+                   "'): fuzzylite's FIS importer gives every output the file's DefuzzMethod, so its 'hybrid' FIS "
+                   "integrates Sugeno outputs (write FLL to keep them weighted)");
+        }
         return tsukamoto != nullptr && fuzzylite_ ? "tsukamoto" : "sugeno";
     }
 
