@@ -5,7 +5,7 @@ set(FUZZY_SEMANTICS_TEST_TMP_DIR "${CMAKE_CURRENT_BINARY_DIR}/tmp")
 file(MAKE_DIRECTORY "${FUZZY_SEMANTICS_TEST_TMP_DIR}")
 find_program(FUZZY_FUZZYLITE_EXECUTABLE NAMES fuzzylite DOC "fuzzylite 6 command-line tool (test oracle)")
 
-add_executable(fuzzy_semantics_tests test_fuzzylite_causes.cpp test_long_run_disagreements.cpp)
+add_executable(fuzzy_semantics_tests test_fuzzylite_causes.cpp test_fuzzylite_explain.cpp test_long_run_disagreements.cpp)
 target_link_libraries(fuzzy_semantics_tests PRIVATE fuzzy::fuzzy fuzzy_test_main)
 target_compile_definitions(fuzzy_semantics_tests PRIVATE FUZZY_TEST_TMP_DIR="${FUZZY_SEMANTICS_TEST_TMP_DIR}"
   FUZZY_LONG_RUN_DISAGREEMENTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/long_run_disagreements")

@@ -101,8 +101,13 @@ struct Evaluation {
     /// Fuzzylite semantics (fuzzylite_path.cpp): one whole evaluation, as fuzzylite 6's
     /// Engine::process() computes it.
     void run_fuzzylite(std::span<const double> inputs, std::span<double> outputs) const noexcept;
-    /// One block: its activation method with fuzzylite's comparisons.
-    void run_fuzzylite_block(const Engine::Plan::Block& block) const noexcept;
+    /// InputVariable::setValue and every term's membership (a NaN input goes to the terms),
+    /// with no rule fired yet: the start of run_fuzzylite().
+    void fuzzify_fuzzylite(std::span<const double> inputs) const noexcept;
+    /// One block: its activation method with fuzzylite's comparisons. `on_fired`, if given,
+    /// hears every rule that fires (degree above 0 by 1e-6), in firing order (explain()).
+    void run_fuzzylite_block(const Engine::Plan::Block& block, FiredCallback on_fired = nullptr,
+                             void* context = nullptr) const noexcept;
     /// Rule::trigger: fires a rule whose degree exceeds 1e-6, recording every consequent.
     void fire_fuzzylite(const Engine::Plan::Block& block, const Engine::Plan::CompiledRule& rule,
                         double activation) const noexcept;

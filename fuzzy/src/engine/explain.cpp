@@ -88,21 +88,22 @@ Explanation Engine::explain(std::span<const double> inputs) const {
     if (inputs.size() < plan.inputs.size()) return explanation;
     Workspace workspace = make_workspace();
     const Evaluation evaluation{plan, workspace};
-    if (!evaluation.fuzzify(inputs)) {
+    // Fuzzylite semantics: fuzzylite's fuzzification (a NaN input reaches the terms), its
+    // activation methods and firing threshold, and its defuzzification, as evaluate() does.
+    const bool fuzzylite = plan.semantics == Semantics::fuzzylite;
+    if (fuzzylite) {
+        evaluation.fuzzify_fuzzylite(inputs);
+    } else if (!evaluation.fuzzify(inputs)) {
         explanation.inputs.assign(inputs.begin(), inputs.begin() + static_cast<std::ptrdiff_t>(plan.inputs.size()));
         evaluation.write_defaults(explanation.outputs);
-        if (plan.semantics == Semantics::fuzzylite) {  // a NaN input reaches fuzzylite's terms
-            Workspace fresh = make_workspace();
-            evaluate(inputs, explanation.outputs, fresh);
-        }
         return explanation;
     }
     explanation.inputs.assign(workspace.variables_.begin(),
                               workspace.variables_.begin() + static_cast<std::ptrdiff_t>(plan.inputs.size()));
-    evaluation.reset();
+    if (!fuzzylite) evaluation.reset();
     std::vector<double> total_area(plan.outputs.size(), 0.0);
-    // Each block through the general path (the same rules fire as on the grid), collecting
-    // the fired rules; their contributions are described afterwards.
+    // Each block through the general path (the same rules fire as on the grid), or
+    // fuzzylite's, collecting the fired rules; their contributions are described afterwards.
     struct Fired {
         std::size_t block;
         std::uint32_t rule;
@@ -115,13 +116,15 @@ Explanation Engine::explain(std::span<const double> inputs) const {
     };
     for (std::size_t b = 0; b < plan.blocks.size(); ++b) {
         Context context{&fired_rules, b};
-        evaluation.run_general(
-            plan.blocks[b],
-            [](void* raw, std::uint32_t rule, double activation) {
-                auto* c = static_cast<Context*>(raw);
-                c->fired->push_back({c->block, rule, activation});
-            },
-            &context);
+        const Evaluation::FiredCallback record = [](void* raw, std::uint32_t rule, double activation) {
+            auto* c = static_cast<Context*>(raw);
+            c->fired->push_back({c->block, rule, activation});
+        };
+        if (fuzzylite) {
+            evaluation.run_fuzzylite_block(plan.blocks[b], record, &context);
+        } else {
+            evaluation.run_general(plan.blocks[b], record, &context);
+        }
     }
     // A deferred output's consequent values depend on the outputs defuzzified before it, so
     // they are computed just before that output is defuzzified (below).
@@ -138,6 +141,7 @@ Explanation Engine::explain(std::span<const double> inputs) const {
         double z, degree;
     };
     std::vector<std::vector<Member>> members(plan.outputs.size());
+    std::vector<double> fired_weights(plan.outputs.size(), 0.0);  // per weighted output, sum of w
     for (const Fired& entry : fired_rules) {
         const std::size_t b = entry.block;
         const Plan::Block& block = plan.blocks[b];
@@ -156,6 +160,7 @@ Explanation Engine::explain(std::span<const double> inputs) const {
                 FiredRule::Contribution contribution;
                 contribution.output = consequent.output;
                 contribution.term = outputs()[consequent.output].terms[consequent.term_slot - output.term_begin].name;
+                if (output.weighted != nullptr) fired_weights[consequent.output] += degree;
                 if (output.deferred) {
                     pending.push_back({explanation.fired.size(), fired.contributions.size(), &consequent, degree});
                 } else if (output.weighted != nullptr) {
@@ -184,7 +189,15 @@ Explanation Engine::explain(std::span<const double> inputs) const {
             contribution.share = p.degree * contribution.value;  // divided below
             if (plan.outputs[o].merge != nullptr) members[o].push_back({p.fired, p.contribution, contribution.value, p.degree});
         }
-        explanation.outputs[o] = evaluation.defuzzify(o);
+        explanation.outputs[o] = fuzzylite ? evaluation.defuzzify_fuzzylite(o) : evaluation.defuzzify(o);
+    }
+    // The weights each weighted output divides by: the own path sums them as it fires;
+    // fuzzylite's WeightedAverage sums every fired consequent's degree.
+    std::vector<double> weight_sums = fired_weights;
+    if (!fuzzylite) {
+        for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
+            if (plan.outputs[o].weighted != nullptr) weight_sums[o] = workspace.weight_sums_[o];
+        }
     }
     for (FiredRule& fired : explanation.fired) {
         for (FiredRule::Contribution& contribution : fired.contributions) {
@@ -193,7 +206,7 @@ Explanation Engine::explain(std::span<const double> inputs) const {
             if (output.weighted != nullptr) {
                 // The defuzzifier's own combination of this rule's w z with all weights: the
                 // shares then add up to the output for WeightedAverage and WeightedSum alike.
-                const double share = output.weighted->combine(contribution.share, workspace.weight_sums_[contribution.output]);
+                const double share = output.weighted->combine(contribution.share, weight_sums[contribution.output]);
                 contribution.share = std::isnan(share) ? 0.0 : share;
             } else {
                 const double total = total_area[contribution.output];
@@ -203,12 +216,6 @@ Explanation Engine::explain(std::span<const double> inputs) const {
     }
     for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
         if (plan.outputs[o].merge != nullptr) share_merged(plan.outputs[o], members[o], explanation);
-    }
-    if (plan.semantics == Semantics::fuzzylite) {
-        // The outputs as evaluate() computes them (fuzzylite's algorithms); the fired rules and
-        // shares above are the library's account of the same rules.
-        Workspace fresh = make_workspace();
-        evaluate(inputs, explanation.outputs, fresh);
     }
     return explanation;
 }

@@ -175,13 +175,17 @@ void Evaluation::fire_fuzzylite(const Plan::Block& block, const Plan::CompiledRu
     }
 }
 
-void Evaluation::run_fuzzylite_block(const Plan::Block& block) const noexcept {
+void Evaluation::run_fuzzylite_block(const Plan::Block& block, FiredCallback on_fired, void* context) const noexcept {
     const Activation& activation = block.activation;
     const auto degree_of = [&](std::uint32_t r) {
         const Plan::CompiledRule& rule = plan.rules[r];
         return rule.weight * antecedent(block, rule);
     };
-    const auto fire = [&](std::uint32_t r, double degree) { fire_fuzzylite(block, plan.rules[r], degree); };
+    const auto fire = [&](std::uint32_t r, double degree) {
+        // The same test as Rule::trigger in fire_fuzzylite(): only what fires is reported.
+        if (on_fired != nullptr && detail::fuzzylite_greater(degree, 0.0)) on_fired(context, r, degree);
+        fire_fuzzylite(block, plan.rules[r], degree);
+    };
     switch (activation.method) {
         case Activation::Method::general:
             for (std::uint32_t r = block.rule_begin; r < block.rule_end; ++r) fire(r, degree_of(r));
@@ -289,7 +293,7 @@ double Evaluation::defuzzify_fuzzylite(std::size_t o) const noexcept {
     return value;
 }
 
-void Evaluation::run_fuzzylite(std::span<const double> inputs, std::span<double> outputs) const noexcept {
+void Evaluation::fuzzify_fuzzylite(std::span<const double> inputs) const noexcept {
     // InputVariable::setValue (bounded when lock-range) and every term's membership: a NaN or
     // infinite input goes to the terms as it is.
     for (std::size_t i = 0; i < plan.inputs.size(); ++i) {
@@ -303,6 +307,10 @@ void Evaluation::run_fuzzylite(std::span<const double> inputs, std::span<double>
     }
     std::fill(workspace.activated_counts_.begin(), workspace.activated_counts_.end(), 0);
     std::fill(workspace.term_activation_.begin(), workspace.term_activation_.end(), 0.0);
+}
+
+void Evaluation::run_fuzzylite(std::span<const double> inputs, std::span<double> outputs) const noexcept {
+    fuzzify_fuzzylite(inputs);
     for (const Plan::Block& block : plan.blocks) run_fuzzylite_block(block);
     for (std::size_t o = 0; o < plan.outputs.size(); ++o) outputs[o] = defuzzify_fuzzylite(o);
 }
