@@ -434,7 +434,7 @@ TEST_CASE("fis: fuzzylite's FIS twins of its examples match its .fld tables", "[
         // dialect these files are what fuzzylite computes from them, not their FLL twins,
         // which tests/semantics/test_fuzzylite_examples.cpp checks against the fuzzylite tool.
         if (lossy || name.starts_with("hybrid/")) {
-            (void)fuzzy::load_fis(entry.path(), as_fuzzylite);
+            check_round_trips(fuzzy::load_fis(entry.path(), as_fuzzylite), as_fuzzylite, table);
             ++chained;
             continue;
         }
