@@ -11,8 +11,11 @@ shift || true
 # NumPy, pybind11, pytest and Dask, not for whichever python3 comes first on PATH.
 python=()
 if [[ -x /usr/bin/python3 ]]; then python=(-DPython3_EXECUTABLE=/usr/bin/python3); fi
+# The fuzzylite differential test takes its seed from the commit (docs/reliability.md: the
+# second long run found no disagreement); the empty value clears a seed an older version of
+# this script pinned in the build folder's cache.
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFUZZY_REQUIRE_RSVG=ON \
   -DFUZZY_REQUIRE_PYTHON=ON "${python[@]}" \
-  -DFUZZY_DIFFERENTIAL_FIXED_SEED=051644a990a6 -DFUZZY_FIS_ORACLE_SEED=212857974619779 "$@"
+  -DFUZZY_DIFFERENTIAL_FIXED_SEED= -DFUZZY_FIS_ORACLE_SEED=212857974619779 "$@"
 cmake --build "$build" -j"$(nproc)"
 ctest --test-dir "$build" -j"$(nproc)" --output-on-failure --timeout 900

@@ -32,8 +32,8 @@ if(FUZZY_FUZZYLITE_EXECUTABLE)
   if(NOT FUZZY_GIT_RESULT EQUAL 0 OR FUZZY_DIFFERENTIAL_SEED STREQUAL "")
     set(FUZZY_DIFFERENTIAL_SEED "no-git")
   endif()
-  # A fixed seed instead of the commit's (scripts/test.sh pins one while the long run's known
-  # disagreements, docs/reliability.md, are open; a commit seed would then fail at random).
+  # A fixed seed instead of the commit's, to rerun one CI run or hold one while a disagreement
+  # is open (the second long run found none, docs/reliability.md; scripts/test.sh leaves it empty).
   set(FUZZY_DIFFERENTIAL_FIXED_SEED "" CACHE STRING "Seed of the fuzzylite differential test (empty: from the commit)")
   if(NOT FUZZY_DIFFERENTIAL_FIXED_SEED STREQUAL "")
     set(FUZZY_DIFFERENTIAL_SEED "${FUZZY_DIFFERENTIAL_FIXED_SEED}")
