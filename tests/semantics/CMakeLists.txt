@@ -1,12 +1,14 @@
-# fuzzylite's semantics (issue 13): the ten differences as tests with fuzzylite's values,
+# fuzzylite's semantics (issue 13): the ten differences as tests with fuzzylite's values, the long
+# differential run's disagreements replayed against fuzzylite's stored outputs,
 # fuzzylite's example engines against its tool, and the differential fuzzer.
 set(FUZZY_SEMANTICS_TEST_TMP_DIR "${CMAKE_CURRENT_BINARY_DIR}/tmp")
 file(MAKE_DIRECTORY "${FUZZY_SEMANTICS_TEST_TMP_DIR}")
 find_program(FUZZY_FUZZYLITE_EXECUTABLE NAMES fuzzylite DOC "fuzzylite 6 command-line tool (test oracle)")
 
-add_executable(fuzzy_semantics_tests test_fuzzylite_causes.cpp)
+add_executable(fuzzy_semantics_tests test_fuzzylite_causes.cpp test_fuzzylite_explain.cpp test_long_run_disagreements.cpp)
 target_link_libraries(fuzzy_semantics_tests PRIVATE fuzzy::fuzzy fuzzy_test_main)
-target_compile_definitions(fuzzy_semantics_tests PRIVATE FUZZY_TEST_TMP_DIR="${FUZZY_SEMANTICS_TEST_TMP_DIR}")
+target_compile_definitions(fuzzy_semantics_tests PRIVATE FUZZY_TEST_TMP_DIR="${FUZZY_SEMANTICS_TEST_TMP_DIR}"
+  FUZZY_LONG_RUN_DISAGREEMENTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/long_run_disagreements")
 if(FUZZY_FUZZYLITE_EXECUTABLE)
   target_compile_definitions(fuzzy_semantics_tests PRIVATE FUZZY_FUZZYLITE_PATH="${FUZZY_FUZZYLITE_EXECUTABLE}")
 else()
@@ -30,8 +32,8 @@ if(FUZZY_FUZZYLITE_EXECUTABLE)
   if(NOT FUZZY_GIT_RESULT EQUAL 0 OR FUZZY_DIFFERENTIAL_SEED STREQUAL "")
     set(FUZZY_DIFFERENTIAL_SEED "no-git")
   endif()
-  # A fixed seed instead of the commit's (scripts/test.sh pins one while the long run's known
-  # disagreements, docs/reliability.md, are open; a commit seed would then fail at random).
+  # A fixed seed instead of the commit's, to rerun one CI run or hold one while a disagreement
+  # is open (the second long run found none, docs/reliability.md; scripts/test.sh leaves it empty).
   set(FUZZY_DIFFERENTIAL_FIXED_SEED "" CACHE STRING "Seed of the fuzzylite differential test (empty: from the commit)")
   if(NOT FUZZY_DIFFERENTIAL_FIXED_SEED STREQUAL "")
     set(FUZZY_DIFFERENTIAL_SEED "${FUZZY_DIFFERENTIAL_FIXED_SEED}")
