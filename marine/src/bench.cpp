@@ -148,17 +148,28 @@ TargetVerdict judge(const SimulationResult& run, std::size_t index, const BenchS
         return v;
     }
 
-    // The heading relative to the one at engagement, unwrapped, from there to the CPA.
+    // What a mariner judges is the alteration ORDERED for the target: the desired heading
+    // relative to the ship's heading when the target became a risk (the sample of the
+    // engagement, whose order already answers the target). The residual swing of a manoeuvre
+    // begun before (e.g. the return to the track) carries the ship on past that heading, but
+    // it is not an alteration for this target. Judged while the target is engaged: from the engagement to
+    // the instant the navigator itself found it past and clearing (`ObstacleSummary::past_min`,
+    // one definition for both), or to the CPA for navigators that do not say; resuming the
+    // track after that is not action to avoid collision (Rules 8, 16, 17 govern action while
+    // risk of collision exists).
     const double reference = run.samples[first].ship.heading_rad;
+    const std::optional<double> past_min =
+        index < run.summary.obstacles.size() ? run.summary.obstacles[index].past_min : std::nullopt;
+    const double judged_until = past_min && *past_min >= v.engaged_min.value() ? *past_min : v.time_of_min_min;
     double offset_rad = 0.0, previous = reference;
     int excursion_sign = 0;  // of the first alteration, while it lasts
     bool first_done = false;
     bool early_for_another = false;  // the stand-on ship left its course while giving way to another target
     for (std::size_t i = first; i < run.samples.size(); ++i) {
         const Sample& s = run.samples[i];
-        if (s.time_min > v.time_of_min_min + 1e-9) break;
-        offset_rad += angle_diff_rad(s.ship.heading_rad, previous);
-        previous = s.ship.heading_rad;
+        if (s.time_min > judged_until + 1e-9) break;
+        offset_rad += angle_diff_rad(s.psi_d_rad, previous);
+        previous = s.psi_d_rad;
         const double deg = rad_to_deg(offset_rad);
         if (stands_on(v.situation) && !v.action_point_min) {
             const Kinematics own{{s.ship.x_nm, s.ship.y_nm}, model.velocity_nm_per_min(s.ship)};
@@ -170,7 +181,11 @@ TargetVerdict judge(const SimulationResult& run, std::size_t index, const BenchS
         if (altered && deg > 0.0) v.port_turn = true;
         if (altered && stands_on(v.situation) && !v.action_point_min && v.stand_on_kept) {
             v.stand_on_kept = false;
-            early_for_another = giving_way_to_another(s.time_min);
+            // Giving way to another target, or acting for another whose action point came
+            // first (the run records which target the navigator decided for; that target's
+            // own verdict judges whether the action was due).
+            early_for_another = giving_way_to_another(s.time_min) ||
+                                (s.target_obstacle >= 0 && static_cast<std::size_t>(s.target_obstacle) != index);
         }
         if (!first_done) {
             if (excursion_sign == 0 && altered) {
@@ -192,7 +207,7 @@ TargetVerdict judge(const SimulationResult& run, std::size_t index, const BenchS
                 v.verdict = "no alteration";
             } else if (*v.first_alteration_deg > 0.0) {
                 v.verdict = "first alteration to port";
-            } else if (std::abs(*v.first_alteration_deg) < settings.readily_apparent_deg) {
+            } else if (std::round(std::abs(*v.first_alteration_deg)) < settings.readily_apparent_deg) {
                 v.verdict = "alteration too small (" + fixed(std::abs(*v.first_alteration_deg), 0) + " deg)";
             } else {
                 v.verdict = "ok";
@@ -202,7 +217,7 @@ TargetVerdict judge(const SimulationResult& run, std::size_t index, const BenchS
             if (v.port_turn) {
                 v.verdict = "port turn (Rule 17(c))";
             } else if (!v.stand_on_kept) {
-                v.verdict = early_for_another ? "- (altered early, giving way to another target)"
+                v.verdict = early_for_another ? "- (altered early, acting for another target)"
                                               : "course altered before the action point";
             } else {
                 v.verdict = "ok";
@@ -210,7 +225,7 @@ TargetVerdict judge(const SimulationResult& run, std::size_t index, const BenchS
             break;
         case Situation::overtaken:
             if (!v.stand_on_kept) {
-                v.verdict = early_for_another ? "- (altered early, giving way to another target)"
+                v.verdict = early_for_another ? "- (altered early, acting for another target)"
                                               : "course altered before the action point";
             } else {
                 v.verdict = "ok";

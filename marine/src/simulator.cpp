@@ -163,6 +163,9 @@ SimulationResult simulate(const Scenario& sc, const RuleEngines& engines) {
                 const OwnShipState own{{pos, model.velocity_nm_per_min(ship)},
                                        ship.heading_rad, psi_tk};
                 av = colreg->update(own, obstacles, dt_outer);
+                for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
+                    if (colreg->targets()[i].past && !sum.obstacles[i].past_min) sum.obstacles[i].past_min = t;
+                }
             }
             double base = psi_tk;
             if (colreg) {

@@ -49,6 +49,7 @@ SimulationResult hand_run(const std::function<double(double)>& heading_deg, cons
         s.ship.x_nm = p.x();
         s.ship.y_nm = p.y();
         s.ship.heading_rad = wrap_rad(deg_to_rad(heading_deg(t)));
+        s.psi_d_rad = s.ship.heading_rad;  // an ideal helm unless a test sets the orders
         s.ship.surge_nm_per_min = 0.275;
         rudder = k % 2 == 0 ? 0.01 : -0.01;  // 0.02 rad of rudder change per step
         s.ship.rudder_rad = rudder;
@@ -133,6 +134,71 @@ TEST_CASE("give-way verdicts: a port turn, a small one, none, and a proper starb
     }
 }
 
+TEST_CASE("the verdict judges the alteration ordered for the target, not the residual swing of an earlier one",
+          "[marine][bench]") {
+    // The ship swings to port at 3 deg/min (returning to its track after an earlier target,
+    // the order 40 deg to port) when T1 becomes a risk (t = 8.2, heading 24.6); at that
+    // instant the order becomes 40 deg to starboard, and the swing carries on to port until
+    // t = 13 before the helm takes it round (20 deg/min). The actual heading goes 14.4 deg to
+    // port of the one at engagement first; the order never does.
+    const auto swing = [](double t) { return t <= 13.0 ? 3.0 * t : std::max(39.0 - 20.0 * (t - 13.0), -40.0); };
+    SimulationResult run = hand_run(swing, kFromStarboard, kNorthbound);
+    const TargetVerdict by_heading = judge_target(run, 0);  // orders = headings (the ideal helm)
+    REQUIRE(by_heading.engaged_min);
+    CHECK(by_heading.situation == Situation::crossing_give_way);
+    const double engaged = *by_heading.engaged_min;
+    INFO("engaged " << engaged << " first " << by_heading.first_alteration_deg.value_or(0.0));
+    CHECK(engaged == Approx(8.2).margin(0.051));
+    REQUIRE(by_heading.first_alteration_deg);
+    CHECK(*by_heading.first_alteration_deg == Approx(14.4).margin(0.01));
+    CHECK(by_heading.verdict == "first alteration to port");  // the swing, read as an alteration
+    double heading_at_engagement = 0.0;
+    for (Sample& s : run.samples) {
+        if (std::abs(s.time_min - engaged) < 1e-9) heading_at_engagement = rad_to_deg(s.ship.heading_rad);
+        s.psi_d_rad = deg_to_rad(s.time_min < engaged - 1e-9 ? 40.0 : -40.0);
+    }
+    const TargetVerdict v = judge_target(run, 0);
+    CHECK(v.engaged_min == by_heading.engaged_min);
+    REQUIRE(v.first_alteration_deg);
+    CHECK(*v.first_alteration_deg == Approx(-40.0 - heading_at_engagement).margin(1e-9));
+    CHECK(*v.first_alteration_min == Approx(engaged).margin(1e-9));
+    CHECK_FALSE(v.port_turn);
+    CHECK(v.verdict == "ok");
+}
+
+TEST_CASE("alterations are judged only while the target is engaged: resuming the track once it is past is none",
+          "[marine][bench]") {
+    // T1 crosses slowly from port (stand-on; straight CPA 0.94 nm at t = 21.2). The ship turns
+    // 40 deg to starboard at t = 14 (after the action point, tcpa 8 min: t = 13.2), the range
+    // opens after 1.87 nm at t = 18.4, and from t = 20 the ship swings to 40 deg port (back
+    // towards its track, port of the engagement heading from t = 22.25), which closes the
+    // range again to its minimum, 1.48 nm at t = 26.2 (computed with the same integration).
+    BenchSettings settings;
+    settings.stand_on_action_tcpa_min = 8.0;
+    const auto manoeuvre = [](double t) {
+        if (t <= 14.0) return 0.0;
+        if (t <= 20.0) return std::max(-20.0 * (t - 14.0), -40.0);
+        return std::min(-40.0 + 20.0 * (t - 20.0), 40.0);
+    };
+    SimulationResult run = hand_run(manoeuvre, {5.5, 3.0}, {0.0, -0.1});
+    const TargetVerdict to_cpa = judge_target(run, 0, settings);
+    CHECK(to_cpa.situation == Situation::crossing_stand_on);
+    CHECK(to_cpa.time_of_min_min == Approx(26.2).margin(0.051));
+    CHECK(to_cpa.min_distance_nm == Approx(1.48).margin(0.01));
+    CHECK(to_cpa.stand_on_kept);
+    CHECK(to_cpa.verdict == "port turn (Rule 17(c))");  // judged to the CPA: the return counts
+    // The navigator found it past and clearing at 19 min: the return is no action for it.
+    run.summary.obstacles[0].past_min = 19.0;
+    const TargetVerdict v = judge_target(run, 0, settings);
+    CHECK_FALSE(v.port_turn);
+    REQUIRE(v.first_alteration_deg);
+    CHECK(*v.first_alteration_deg == Approx(-40.0).margin(1e-9));
+    CHECK(v.verdict == "ok");
+    // Past only at 23 min, after the heading went 5 deg to port (22.25): a port turn while engaged.
+    run.summary.obstacles[0].past_min = 23.0;
+    CHECK(judge_target(run, 0, settings).verdict == "port turn (Rule 17(c))");
+}
+
 TEST_CASE("stand-on verdicts: course kept to the action point, left early, or a port turn (Rule 17(c))",
           "[marine][bench]") {
     BenchSettings settings;
@@ -167,9 +233,16 @@ TEST_CASE("stand-on verdicts: course kept to the action point, left early, or a 
         CHECK(stand_on.situation == Situation::crossing_stand_on);
         CHECK(give_way.situation == Situation::crossing_give_way);
         CHECK_FALSE(stand_on.stand_on_kept);
-        CHECK(stand_on.verdict == "- (altered early, giving way to another target)");
+        CHECK(stand_on.verdict == "- (altered early, acting for another target)");
         CHECK(stand_on.colreg_ok);
         CHECK(give_way.verdict == "ok");
+        // Acting for another stand-on target (the run records the navigator's deciding
+        // target) is no fault towards this one either.
+        SimulationResult two = hand_run(turn(10.0, -40.0), kFromPort, kSouthbound, 40.0,
+                                        {{"T2", {4.5, 5.5}, kSouthbound, {}}});
+        for (Sample& s : two.samples) s.target_obstacle = 1;
+        CHECK(judge_target(two, 1, settings).situation == Situation::crossing_stand_on);
+        CHECK(judge_target(two, 0, settings).verdict == "- (altered early, acting for another target)");
         // Alone, the same trajectory is a stand-on fault.
         CHECK(judge_target(hand_run(turn(10.0, -40.0), kFromPort, kSouthbound), 0, settings).verdict ==
               "course altered before the action point");

@@ -39,6 +39,10 @@ struct ObstacleSummary {
     double time_of_min_min = 0.0;
     Eigen::Vector2d own_at_min{0.0, 0.0};       ///< own position at the CPA
     Eigen::Vector2d obstacle_at_min{0.0, 0.0};  ///< obstacle position at the CPA
+    /// COLREG navigator: when it first found the target past and clearing (`ColregTarget::past`),
+    /// so that `mvff bench` judges alterations by the navigator's own definition; empty for
+    /// other navigators or a target never past.
+    std::optional<double> past_min;
 };
 
 /// What the watchdog saw when it first found the ship circling (see `WatchdogSettings`).
