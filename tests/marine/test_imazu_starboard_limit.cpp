@@ -14,6 +14,7 @@
 #include <string>
 
 #include "marine/avoidability_oracle.hpp"
+#include "marine/bench.hpp"
 #include "marine/scenario.hpp"
 #include "marine/simulator.hpp"
 
@@ -78,5 +79,54 @@ TEST_CASE("Imazu 6, 12, 14: a starboard alteration reaches the safety radius onl
               Approx(0.518).margin(0.005));
         CHECK(oracle_manoeuvre_cpa_nm(run, -40.0, std::numeric_limits<double>::infinity(), own_helm) <
               sc.safety_radius_nm);
+    }
+}
+
+TEST_CASE("the hard-helm Imazu variant: same encounters, 22 of 22 clear and every judged target COLREG-ok",
+          "[marine][bench][imazu]") {
+    // marine/scenarios/imazu-hard-helm/: the standard suite with the oracle's heading loop
+    // (kp 1.0, kd 0.45 min) and the navigator's turn prediction at 60 deg/min, about the
+    // 57 deg/min this ship reaches hard over. Nothing else may differ.
+    const BenchReport hard = run_bench(MARINE_TEST_SCENARIO_DIR "/imazu-hard-helm");
+    const BenchReport standard = run_bench(MARINE_TEST_SCENARIO_DIR "/imazu");
+    REQUIRE(hard.runs.size() == 22);
+    REQUIRE(standard.runs.size() == 22);
+    std::size_t judged = 0;
+    for (std::size_t i = 0; i < 22; ++i) {
+        const Scenario& h = hard.runs[i].scenario;
+        const Scenario& s = standard.runs[i].scenario;
+        INFO(h.name);
+        CHECK(h.name == s.name);
+        CHECK(h.start_nm == s.start_nm);
+        CHECK(h.waypoints == s.waypoints);
+        CHECK(h.speed_nm_per_min == s.speed_nm_per_min);
+        CHECK(h.safety_radius_nm == s.safety_radius_nm);
+        REQUIRE(h.obstacles.size() == s.obstacles.size());
+        for (std::size_t k = 0; k < h.obstacles.size(); ++k) {
+            CHECK(h.obstacles[k].position_nm == s.obstacles[k].position_nm);
+            CHECK(h.obstacles[k].velocity_nm_per_min == s.obstacles[k].velocity_nm_per_min);
+        }
+        CHECK(h.controller.kp == 1.0);
+        CHECK(h.controller.kd_min == 0.45);
+        CHECK(s.controller.kp == 0.08);
+        CHECK(h.avoidance.predicted_turn_rate_deg_per_min == 60.0);
+
+        const BenchRow& row = hard.rows[i];
+        CHECK_FALSE(row.collision);
+        CHECK(row.clear_of_safety_radius);
+        for (const TargetVerdict& t : row.targets) {
+            INFO(t.name << ": " << t.verdict);
+            if (t.verdict[0] != '-') ++judged;
+            CHECK(t.verdict == (t.verdict[0] == '-' ? t.verdict : std::string("ok")));
+        }
+    }
+    // 42 with a verdict of their own; the bench summary counts 45, adding 3 stand-on targets
+    // "- (altered early, acting for another target)".
+    CHECK(judged == 42);
+    // The standard suite's failures are the three cases the oracle section describes.
+    for (std::size_t i : {5u, 11u, 13u}) {
+        for (const TargetVerdict& t : standard.rows[i].targets) {
+            if (t.situation == Situation::crossing_give_way) CHECK(t.verdict == "first alteration to port");
+        }
     }
 }
