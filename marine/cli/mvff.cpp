@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <exception>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -88,6 +89,9 @@ struct SweepArguments {
     std::filesystem::path export_dir;
     std::vector<std::size_t> export_indices;
     bool export_failing = false;
+    double helm_kp = marine::CourseControllerSettings{}.kp;
+    double helm_kd = marine::CourseControllerSettings{}.kd_min;
+    std::optional<double> predicted_turn_rate;
 };
 
 // Writes the chosen encounters as scenario files that `mvff simulate` replays exactly.
@@ -121,6 +125,9 @@ int sweep_command(const SweepArguments& args) {
     options.threads = args.threads;
     options.encounter.duration_min = args.duration_min;
     options.encounter.track_length_nm = args.track_nm;
+    options.encounter.controller.kp = args.helm_kp;
+    options.encounter.controller.kd_min = args.helm_kd;
+    options.encounter.predicted_turn_rate_deg_per_min = args.predicted_turn_rate;
     if (!args.family.empty()) {
         options.family = marine::situation_from_string(args.family);  // checked by CLI11
     }
@@ -236,6 +243,13 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
                       "crossing_stand_on, overtaking or overtaken")
         ->check(CLI::IsMember({"head_on", "crossing_give_way", "crossing_stand_on", "overtaking",
                                "overtaken"}));
+    sweep->add_option("--helm-kp", sweep_args.helm_kp, "Heading loop gain, rad rudder per rad of error (default 0.08)")
+        ->check(CLI::Range(0.0, 100.0));
+    sweep->add_option("--helm-kd", sweep_args.helm_kd, "Heading loop yaw-rate damping, rad rudder per rad/min (default 0)")
+        ->check(CLI::Range(0.0, 100.0));
+    sweep->add_option("--predicted-turn-rate", sweep_args.predicted_turn_rate,
+                      "The navigator's predicted turn rate, deg/min (default 20)")
+        ->check(CLI::Range(1.0, 1000.0));
     sweep->add_option("--out,-o", sweep_args.out, "Write one CSV row per encounter to this file");
     sweep->add_option("--summary", sweep_args.summary, "Write the aggregate as JSON to this file");
     sweep->add_option("--track-keeping-rules", sweep_args.track_keeping,

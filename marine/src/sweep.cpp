@@ -31,6 +31,10 @@ Scenario encounter_base(const EncounterSettings& settings) {
     base.outer_every = settings.outer_every;
     base.track_keeping_rules = settings.track_keeping_rules;
     base.collision_avoidance_rules = settings.collision_avoidance_rules;
+    base.controller = settings.controller;
+    if (settings.predicted_turn_rate_deg_per_min) {
+        base.avoidance.predicted_turn_rate_deg_per_min = *settings.predicted_turn_rate_deg_per_min;
+    }
     return base;
 }
 

@@ -195,3 +195,24 @@ TEST_CASE("sweep progress counts up and reports the total exactly once", "[marin
     CHECK(std::is_sorted(calls.begin(), calls.end()));
     CHECK(r.rows.size() == 6);
 }
+
+TEST_CASE("the sweep's helm and turn prediction reach every encounter, which stays the same", "[marine][sweep]") {
+    SweepOptions o = small_sweep();
+    const Scenario paper = sweep_scenario(o, 3);
+    CHECK(paper.controller.kp == 0.08);  // the paper's P loop unless told
+    CHECK(paper.controller.kd_min == 0.0);
+    const double default_rate = paper.avoidance.predicted_turn_rate_deg_per_min;
+    o.encounter.controller.kp = 1.0;
+    o.encounter.controller.kd_min = 0.45;
+    o.encounter.predicted_turn_rate_deg_per_min = 60.0;
+    const Scenario hard = sweep_scenario(o, 3);
+    CHECK(hard.controller.kp == 1.0);
+    CHECK(hard.controller.kd_min == 0.45);
+    CHECK(hard.avoidance.predicted_turn_rate_deg_per_min == 60.0);
+    CHECK(default_rate != 60.0);
+    REQUIRE(hard.obstacles.size() == paper.obstacles.size());
+    for (std::size_t i = 0; i < hard.obstacles.size(); ++i) {
+        CHECK(hard.obstacles[i].position_nm == paper.obstacles[i].position_nm);
+        CHECK(hard.obstacles[i].velocity_nm_per_min == paper.obstacles[i].velocity_nm_per_min);
+    }
+}

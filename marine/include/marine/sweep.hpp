@@ -23,6 +23,11 @@ struct EncounterSettings {
     int outer_every = 5;               ///< navigator every 0.1 min
     std::filesystem::path track_keeping_rules;        ///< resolved rule files
     std::filesystem::path collision_avoidance_rules;
+    /// The helm (the paper's P loop by default); `mvff sweep --helm-kp/--helm-kd` set it, to
+    /// measure a harder heading loop on the same encounters (docs/marine.md, Imazu 6, 12, 14).
+    CourseControllerSettings controller{};
+    /// Unset: the navigator's default turn prediction (`--predicted-turn-rate`).
+    std::optional<double> predicted_turn_rate_deg_per_min{};
 };
 
 /// The scenario every random encounter starts from (no obstacles yet).
