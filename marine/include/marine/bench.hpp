@@ -51,11 +51,13 @@ struct TargetVerdict {
     double time_of_min_min = 0.0;
     bool collision = false;
     bool clear_of_safety_radius = true;
-    /// The first alteration between `engaged_min` and the CPA: signed peak of the first
-    /// excursion beyond the threshold (deg, positive to port), and when it began.
+    /// The first alteration ordered for the target while it is engaged (from `engaged_min`
+    /// to the navigator's `ObstacleSummary::past_min`, else to the CPA): signed peak of the
+    /// first excursion of the desired heading, relative to the heading at `engaged_min`,
+    /// beyond the threshold (deg, positive to port), and when it began.
     std::optional<double> first_alteration_deg;
     std::optional<double> first_alteration_min;
-    bool port_turn = false;                    ///< some excursion to port beyond the threshold
+    bool port_turn = false;                    ///< some ordered excursion to port beyond the threshold, while engaged
     std::optional<double> action_point_min;    ///< stand-on situations: the action point
     bool stand_on_kept = true;                 ///< stand-on: no alteration before the action point
     bool colreg_ok = true;                     ///< the verdict below is "ok" or starts with "-"
