@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
 
 #include "fuzzy/io/json_loader.hpp"
 #include "marine/angles.hpp"
@@ -18,6 +21,31 @@ TEST_CASE("angle wrapping and the smallest signed difference", "[marine][angles]
     CHECK(rad_to_deg(angle_diff_rad(deg_to_rad(179.0), deg_to_rad(-179.0))) == Approx(-2.0));
     CHECK(rad_to_deg(angle_diff_rad(deg_to_rad(-179.0), deg_to_rad(179.0))) == Approx(2.0));
     CHECK(deg_to_rad(180.0) == Approx(pi));
+}
+
+TEST_CASE("the wraps' shortcuts give std::remainder's result bit for bit", "[marine][angles]") {
+    // The reference: what the wraps computed before the shortcuts.
+    const auto reference = [](double x, double turn) {
+        double w = std::remainder(x, turn);
+        if (w <= -turn / 2) w += turn;
+        return w;
+    };
+    for (const double turn : {360.0, 2.0 * pi}) {
+        std::vector<double> angles;
+        for (const double k : {-3.0, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0, 3.0}) {
+            const double x = k * turn;
+            angles.insert(angles.end(), {x, std::nextafter(x, -1e300), std::nextafter(x, 1e300)});
+        }
+        std::mt19937_64 random(42);
+        std::uniform_real_distribution<double> uniform(-3.5 * turn, 3.5 * turn);
+        for (int i = 0; i < 200000; ++i) angles.push_back(uniform(random));
+        for (const double x : angles) {
+            INFO("x = " << x << ", turn " << turn);
+            const double got = turn == 360.0 ? wrap_deg(x) : wrap_rad(x);
+            const double expected = reference(x, turn);
+            REQUIRE(std::memcmp(&got, &expected, sizeof got) == 0);
+        }
+    }
 }
 
 TEST_CASE("course controller: P law, wrap-around, PID extension", "[marine][controller]") {

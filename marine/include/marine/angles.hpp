@@ -21,8 +21,16 @@ inline constexpr double pi = std::numbers::pi;
 /// Radians to degrees.
 [[nodiscard]] constexpr double rad_to_deg(double rad) noexcept { return rad * (180.0 / pi); }
 
+// The wraps below return what std::remainder gives, bit for bit, but skip it for the angles
+// met nearly always (within one turn of the range): it was a tenth of a sweep's time. One
+// subtraction of a turn is exact there (Sterbenz), as remainder's result always is.
+
 /// Wraps an angle in radians into (-pi, pi].
 [[nodiscard]] inline double wrap_rad(double rad) noexcept {
+    if (rad > -pi && rad <= pi) return rad;
+    if (rad > pi && rad <= 2.0 * pi) return rad - 2.0 * pi;
+    // remainder's zero has the sign of its argument: -2 pi wraps to -0.
+    if (rad >= -2.0 * pi && rad <= -pi) return rad == -2.0 * pi ? -0.0 : rad + 2.0 * pi;
     if (!std::isfinite(rad)) return rad;
     double w = std::remainder(rad, 2.0 * pi);  // in [-pi, pi]
     if (w <= -pi) w += 2.0 * pi;
@@ -31,6 +39,9 @@ inline constexpr double pi = std::numbers::pi;
 
 /// Wraps an angle in degrees into (-180, 180].
 [[nodiscard]] inline double wrap_deg(double deg) noexcept {
+    if (deg > -180.0 && deg <= 180.0) return deg;
+    if (deg > 180.0 && deg <= 540.0) return deg - 360.0;
+    if (deg > -540.0 && deg <= -180.0) return deg == -360.0 ? -0.0 : deg + 360.0;
     if (!std::isfinite(deg)) return deg;
     double w = std::remainder(deg, 360.0);
     if (w <= -180.0) w += 360.0;
