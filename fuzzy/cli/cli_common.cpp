@@ -96,7 +96,7 @@ Engine load_any(const std::string& path, const std::string& format, const std::s
     Engine engine = load_by_format(path, format);
     if (semantics.empty()) return engine;
     const std::optional<Semantics> chosen = find_semantics(semantics);
-    if (!chosen) throw UsageError(cat({"unknown semantics '", semantics, "' (expected own or fuzzylite)"}));
+    if (!chosen) throw UsageError(cat({"unknown semantics '", semantics, "' (expected own, fuzzylite or octave)"}));
     return engine.semantics() == *chosen ? engine : engine.with_semantics(*chosen);
 }
 
@@ -105,9 +105,10 @@ void add_semantics_option(CLI::App& command, std::string& semantics) {
         .add_option("--semantics", semantics,
                     "Whose meaning the engine's numbers have: own (exact comparisons, the default for "
                     "JSON and MATLAB FIS) or fuzzylite (fuzzylite 6's, the default for FLL, FCL and "
-                    "fis-fuzzylite); see docs/engine.md#semantics")
-        ->type_name("own|fuzzylite")
-        ->check(CLI::IsMember({"own", "fuzzylite"}));
+                    "fis-fuzzylite) or octave (Octave's fuzzy-logic-toolkit's, the default for fis-octave); "
+                    "see docs/engine.md#semantics")
+        ->type_name("own|fuzzylite|octave")
+        ->check(CLI::IsMember({"own", "fuzzylite", "octave"}));
 }
 
 

@@ -89,7 +89,7 @@ inline const std::vector<std::string> kOutputFormats = fuzzy::output_formats();
 /// dispatches on the format, so every subcommand reads the same files.
 [[nodiscard]] Engine load_any(const std::string& path, const std::string& format,
                               const std::string& semantics = "");
-/// Adds --semantics own|fuzzylite (empty: the file's own choice) to a subcommand.
+/// Adds --semantics own|fuzzylite|octave (empty: the file's own choice) to a subcommand.
 void add_semantics_option(CLI::App& command, std::string& semantics);
 
 // load_any_from_string (the same from text already read) is the library's, fuzzy/io/any_format.hpp.

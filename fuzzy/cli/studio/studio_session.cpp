@@ -67,9 +67,9 @@ std::vector<double> numbers_field(const json& request, const char* name, std::op
 
 FisOptions fis_options(const std::string& format) {
     if (format == "fis-fuzzylite") return fuzzylite_fis_options();
-    FisOptions options;
-    options.octave_sugeno_aggregation = format == "fis-octave";
-    return options;
+    // The same reading as `fuzzy eval --format fis-octave` (it once set only the aggregation).
+    if (format == "fis-octave") return fuzzy::octave_fis_options();
+    return {};
 }
 
 EngineDefinition read_definition(const std::string& text, const std::string& source, const std::string& format) {

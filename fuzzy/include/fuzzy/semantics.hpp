@@ -19,16 +19,31 @@ enum class Semantics {
     /// NormalizedSum and sampled Bisector/of-maximum algorithms, NaN inputs passed to the
     /// terms, and a defuzzifier's NaN kept (the default only when no rule fired).
     fuzzylite,
+    /// Octave fuzzy-logic-toolkit 0.4.6's `evalfis`, what a FIS file read as `fis-octave`
+    /// means: every fired rule implied on its own and aggregated in rule order (never merged
+    /// per term first, which is exact only for degrees in [0, 1]), and a Sugeno rule's weight
+    /// kept whenever it is not 0, a negative one (`1 - w` of a degree above 1) included;
+    /// merged equal Sugeno values (WeightedDefuzzifier::merge) also merge with the (z 0, w 0)
+    /// rows the toolkit keeps for rules that gave the output nothing, and an output with no
+    /// nonzero weight left is NaN (where `evalfis` fails). The FIS reader writes the rest
+    /// into the rules themselves (docs/formats.md, "FIS files as Octave computes them").
+    octave,
 };
 
-/// "own" or "fuzzylite".
+/// "own", "fuzzylite" or "octave".
 [[nodiscard]] constexpr std::string_view to_string(Semantics semantics) noexcept {
-    return semantics == Semantics::fuzzylite ? "fuzzylite" : "own";
+    switch (semantics) {
+        case Semantics::fuzzylite: return "fuzzylite";
+        case Semantics::octave: return "octave";
+        case Semantics::own: break;
+    }
+    return "own";
 }
-/// The semantics called `name` ("own", "fuzzylite"), if any.
+/// The semantics called `name` ("own", "fuzzylite", "octave"), if any.
 [[nodiscard]] constexpr std::optional<Semantics> find_semantics(std::string_view name) noexcept {
     if (name == "own") return Semantics::own;
     if (name == "fuzzylite") return Semantics::fuzzylite;
+    if (name == "octave") return Semantics::octave;
     return std::nullopt;
 }
 

@@ -202,8 +202,12 @@ void Evaluation::fire(const Plan::Block& block, const Plan::CompiledRule& rule,
     for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
         const Plan::Consequent& consequent = plan.consequents[c];
         const double degree = consequent_degree(consequent, activation);
-        if (!(degree > 0.0)) continue;
         const Plan::Output& output = plan.outputs[consequent.output];
+        // Octave's toolkit keeps a Sugeno weight below 0 (`1 - w` of a degree above 1) and
+        // averages it like any other; 0 and NaN are nothing everywhere.
+        if (!(degree > 0.0) && !(degree < 0.0 && output.weighted != nullptr && plan.semantics == Semantics::octave)) {
+            continue;
+        }
         if (output.weighted != nullptr) {
             if (output.deferred) {
                 // z is computed by defuzzify(), once the outputs before this one have values.
@@ -569,11 +573,13 @@ double Evaluation::deferred_weighted_sum(std::size_t o) const noexcept {
     return sum;
 }
 
-void Evaluation::merged_sums(std::size_t o, double& weighted_sum, double& weight_sum) const noexcept {
+void Evaluation::merged_sums(std::size_t o, double& weighted_sum, double& weight_sum,
+                             std::size_t& rows) const noexcept {
     const Plan::Output& output = plan.outputs[o];
     const ActivatedTerm* segment = workspace.activated_.data() + output.activated_begin;
     const std::size_t count = workspace.activated_counts_[o];
     std::pair<double, double>* pairs = workspace.merge_pairs_.data() + output.activated_begin;
+    rows = 0;
     for (std::size_t k = 0; k < count; ++k) {
         const double degree = segment[k].degree;
         const double z = output.tsukamoto ? segment[k].term->tsukamoto(degree, output.range.min, output.range.max)
@@ -590,17 +596,27 @@ void Evaluation::merged_sums(std::size_t o, double& weighted_sum, double& weight
                      [](const std::pair<double, double>& a, const std::pair<double, double>& b) { return a.first < b.first; });
     weighted_sum = 0.0;
     weight_sum = 0.0;
+    // The toolkit also sorts in a (z 0, w 0) row for each rule that gave this output nothing
+    // (not fired, or a 0 consequent index); it merges into a run at z = 0, where max(w, 0)
+    // drops a negative w and bounded_sum(w, 0) clips a w above 1 (s(w, 0) = w otherwise).
+    const bool phantom = plan.semantics == Semantics::octave && count < plan.rules.size();
+    const Norm::Function merge = output.merge;
     // The merged pairs are written from the back; `write` never falls below the run being
     // read, so nothing unread is overwritten.
     std::size_t write = count;
     fold_equal_values(
         count, [pairs](std::size_t k) { return pairs[k].first; }, [pairs](std::size_t k) { return pairs[k].second; },
-        output.merge, [pairs, &write](std::size_t, std::size_t end, double weight) {
-            pairs[--write] = {pairs[end - 1].first, weight};
+        merge, [pairs, &write, phantom, merge](std::size_t, std::size_t end, double weight) {
+            const double z = pairs[end - 1].first;
+            pairs[--write] = {z, phantom && z == 0.0 ? merge(weight, 0.0) : weight};
         });
+    rows = 0;
     for (std::size_t k = write; k < count; ++k) {
+        // The toolkit's remove_null_rows: a merged weight of 0 is no row.
+        if (pairs[k].second == 0.0) continue;
         weighted_sum += pairs[k].first * pairs[k].second;
         weight_sum += pairs[k].second;
+        ++rows;
     }
 }
 
@@ -620,7 +636,15 @@ double Evaluation::defuzzify(std::size_t o) const noexcept {
         double weighted_sum = output.deferred && output.merge == nullptr ? deferred_weighted_sum(o)
                                                                          : workspace.weighted_sums_[o];
         double weight_sum = workspace.weight_sums_[o];
-        if (output.merge != nullptr) merged_sums(o, weighted_sum, weight_sum);
+        std::size_t rows = 0;
+        if (output.merge != nullptr) merged_sums(o, weighted_sum, weight_sum, rows);
+        if (plan.semantics == Semantics::octave) [[unlikely]] {
+            // Octave's wtaver and wtsum of the rows left (negative weights too); with none left
+            // evalfis fails: NaN.
+            const bool any = output.merge != nullptr ? rows > 0 : weight_sum != 0.0;
+            const bool sum = output.combine == Plan::WeightedCombine::sum;
+            return any ? settle(output, o, sum ? weighted_sum : weighted_sum / weight_sum) : fallback(o);
+        }
         // WeightedAverage / WeightedSum::combine() without the virtual call.
         switch (output.combine) {
             case Plan::WeightedCombine::average: value = weight_sum > 0.0 ? weighted_sum / weight_sum : value; break;

@@ -79,8 +79,9 @@ struct Evaluation {
     double settle(const Engine::Plan::Output& output, std::size_t o, double value) const noexcept;
     /// A deferred output's sum of degree x z over its fired consequents, z computed now.
     [[nodiscard]] double deferred_weighted_sum(std::size_t o) const noexcept;
-    /// The sums of an output with `merge`: equal consequent values merged first.
-    void merged_sums(std::size_t o, double& weighted_sum, double& weight_sum) const noexcept;
+    /// The sums of an output with `merge`: equal consequent values merged first; `rows` is
+    /// the number of merged (z, w) pairs whose w is not 0.
+    void merged_sums(std::size_t o, double& weighted_sum, double& weight_sum, std::size_t& rows) const noexcept;
     /// An exact output (output.exact) from its merged term degrees and precomputed shapes,
     /// as its Centroid or Bisector would compute it; false when the set outgrows the scratch
     /// space (the defuzzifier then runs as usual).

@@ -232,6 +232,7 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
     Plan plan;
     plan.semantics = definition.semantics;
     const bool fuzzylite = plan.semantics == Semantics::fuzzylite;
+    const bool octave = plan.semantics == Semantics::octave;
     for (const InputVariable& variable : definition.inputs) {
         Plan::Input input;
         input.range = variable.range;
@@ -295,6 +296,11 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
             output.merge = nullptr;
             if (output.weighted == nullptr) choose_fuzzylite_integral(output);
         }
+        // Octave's toolkit implies every fired rule on its own and aggregates the implied sets
+        // in rule order. Merging the rules on one term first (the largest degree) is exact
+        // only for degrees in [0, 1] and an implication monotone in the degree, and 'sum' and
+        // rounding (hamacher_sum near 1) give degrees above 1 (Semantics::octave).
+        if (octave) output.merge_by_max = false;
         plan.outputs.push_back(output);
     }
 
@@ -366,7 +372,9 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         plan.chained = plan.chained || instruction.op == Plan::Op::load_output;
     }
     for (Plan::Block& compiled : plan.blocks) {
-        compiled.general = fuzzylite || plan.chained || compiled.activation.method != Activation::Method::general;
+        // Under octave semantics, for the rule order: the grid visits cells in term order.
+        compiled.general = fuzzylite || octave || plan.chained ||
+                           compiled.activation.method != Activation::Method::general;
         if (compiled.general) compiled.grid.reset();
     }
     plan.needs_all_memberships = fuzzylite || std::any_of(plan.blocks.begin(), plan.blocks.end(),

@@ -124,7 +124,9 @@ struct Engine::Plan {
         bool general = false;
     };
 
-    /// Fuzzylite semantics: evaluate() runs Evaluation::run_fuzzylite() and no fast path is
+    /// Octave semantics: every block general (rule order), nothing merged by max, Sugeno
+    /// weights below 0 kept (Evaluation::fire, merged_sums). Fuzzylite semantics: evaluate()
+    /// runs Evaluation::run_fuzzylite() and no fast path is
     /// built (norms and hedges are fuzzylite's, every block general, nothing merged by max).
     Semantics semantics = Semantics::own;
     std::vector<Input> inputs;

@@ -50,18 +50,21 @@ FisOptions fuzzylite_fis_options() {
     return fuzzylite;
 }
 
+FisOptions octave_fis_options() {
+    FisOptions octave;
+    octave.octave_sugeno_aggregation = true;
+    octave.octave_empty_sets = true;
+    octave.octave_semantics = true;
+    return octave;
+}
+
 Engine load_any_from_string(std::string_view text, std::string_view source, std::string_view format) {
     if (format == "json") return load_engine_from_string(text, source);
     if (format == "fll") return load_fll_from_string(text, source);
     if (format == "fcl") return load_fcl_from_string(text, source);
     if (format == "fis") return load_fis_from_string(text, source);
     // FIS files as Octave's toolkit or fuzzylite mean them (fuzzy/io/fis_reader.hpp).
-    if (format == "fis-octave") {
-        FisOptions octave;
-        octave.octave_sugeno_aggregation = true;
-        octave.octave_empty_sets = true;
-        return load_fis_from_string(text, source, octave);
-    }
+    if (format == "fis-octave") return load_fis_from_string(text, source, octave_fis_options());
     if (format == "fis-fuzzylite") return load_fis_from_string(text, source, fuzzylite_fis_options());
     throw unknown_format(format, input_formats());
 }

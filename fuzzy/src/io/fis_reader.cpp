@@ -592,6 +592,7 @@ private:
             block.rule_locations.push_back("line " + std::to_string(raw.where.line));
         }
         definition.rule_blocks.push_back(std::move(block));
+        if (options_.octave_semantics) definition.semantics = Semantics::octave;
         // fuzzylite hedges a rule's degree in place, consequent after consequent.
         if (options_.fuzzylite_dialect) {
             definition.consequent_hedging = ConsequentHedging::cumulative;
@@ -815,6 +816,10 @@ private:
             if (code == 0.0) continue;
             const InputVariable& input = definition.inputs[i];
             const std::string term = proposition(code, raw.antecedent_at[i], input.terms, input.name, false, sugeno);
+            if (!any && raw.connection == 1 && options_.octave_semantics && folds_from_one_inexactly()) {
+                // The toolkit's n-ary AndMethod starts from 1 (FisOptions::octave_semantics).
+                text += " " + input.name + " is any and";
+            }
             if (any) text += raw.connection == 1 ? " and" : " or";
             text += " " + input.name + " is " + term;
             any = true;
@@ -841,6 +846,15 @@ private:
         if (!any) fail(raw.consequent_at.front(), "a rule needs at least one nonzero consequent index");
         if (raw.weight != 1.0) text += " with " + detail::shortest_text(raw.weight);
         return text;
+    }
+
+    /// Whether AndMethod's T(1, mu) can differ from mu in floating point (the toolkit's n-ary
+    /// forms start from 1): 1 + mu - 1, mu / (2 - (1 + mu - mu)), mu / (1 + mu - mu).
+    bool folds_from_one_inexactly() const {
+        const auto it = system_.find("AndMethod");
+        if (it == system_.end()) return false;
+        const std::string& method = it->second.value;
+        return method == "bounded_difference" || method == "einstein_product" || method == "hamacher_product";
     }
 
     /// "[not] [hedge] term" for an index such as 2, -2 or 2.05 (Octave's hedge encoding:

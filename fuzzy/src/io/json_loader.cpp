@@ -443,7 +443,7 @@ EngineDefinition read_definition(const nlohmann::json& document, const std::stri
         const JsonNode semantics = root.at("semantics");
         const std::string name = semantics.as_string();
         const std::optional<Semantics> found = find_semantics(name);
-        if (!found) semantics.fail("expected \"own\" or \"fuzzylite\", got \"" + name + "\"");
+        if (!found) semantics.fail("expected \"own\", \"fuzzylite\" or \"octave\", got \"" + name + "\"");
         definition.semantics = *found;
     }
     const JsonNode inputs = root.at("inputs");

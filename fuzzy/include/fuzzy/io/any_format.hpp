@@ -11,7 +11,7 @@
 namespace fuzzy {
 
 /// The rule-file formats `load_any_from_string` reads: "json", "fll", "fcl", "fis" (MATLAB's
-/// meaning), "fis-octave" (Sugeno AggMethod as Octave's toolkit applies it) and
+/// meaning), "fis-octave" (what Octave's toolkit computes, `octave_fis_options()`) and
 /// "fis-fuzzylite" (fuzzylite's dialect, `fuzzylite_fis_options()`).
 [[nodiscard]] const std::vector<std::string>& input_formats();
 
@@ -24,6 +24,10 @@ namespace fuzzy {
 
 /// How "fis-fuzzylite" reads and writes FIS: fuzzylite's dialect, 100 samples at midpoints.
 [[nodiscard]] FisOptions fuzzylite_fis_options();
+
+/// How "fis-octave" reads FIS: what Octave fuzzy-logic-toolkit 0.4.6's evalfis computes
+/// (octave_sugeno_aggregation, octave_empty_sets, octave_semantics).
+[[nodiscard]] FisOptions octave_fis_options();
 
 /// Reads and compiles `text` in `format` (one of input_formats()); `source` names it in
 /// errors. The one dispatch on the input format, shared by the `fuzzy` tool and the Python
