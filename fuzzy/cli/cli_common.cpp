@@ -121,7 +121,9 @@ void add_format_option(CLI::App& command, std::string& format) {
         .add_option("--format", format,
                     "Rule file format: json, fll, fcl or fis (default: by extension, .fll is "
                     "FLL, .fcl is FCL, .fis is FIS as MATLAB reads it, else JSON); fis-octave: "
-                    "Sugeno AggMethod and empty Mamdani sets as Octave's toolkit treats them; fis-fuzzylite: FIS as fuzzylite "
+                    "what Octave's fuzzy-logic-toolkit computes (--semantics octave: each rule implied on its own, "
+                    "its n-ary AndMethod, negative Sugeno weights, its Sugeno AggMethod and empty sets); "
+                    "fis-fuzzylite: FIS as fuzzylite "
                     "means it (its hedge codes, dsigmf, 'function' MFs, Type='tsukamoto' and "
                     "'hybrid', 100 midpoint samples)")
         ->type_name("FORMAT")

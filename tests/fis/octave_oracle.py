@@ -29,11 +29,9 @@ avoids"), all of it Octave's bugs or gaps, not choices of MATLAB's:
   n-ary form, used for Mamdani aggregation, returns 1 there);
 - names with spaces: readfis reads a name up to the first blank.
 
-And, unless --all, what the library is known to compute differently from the toolkit, where
-a rule's degree exceeds 1 (docs/formats.md): OrMethod 'sum' (not one of MATLAB's OrMethods),
-'hamacher_sum' and 'einstein_sum' (which round to 1 + 1e-13 near 1), and ImpMethod
-'drastic_product' (not monotone in a degree above 1, so the library's merging of rules on one
-term before implication differs from the toolkit's rule-by-rule implication).
+Rule degrees above 1 (OrMethod 'sum', hamacher_sum and einstein_sum rounded above 1 near 1)
+with drastic_product implication and negated Sugeno consequents are drawn: fis-octave
+evaluates them as the toolkit does (Semantics::octave, docs/formats.md).
 """
 
 import argparse
@@ -208,12 +206,6 @@ def generate(seed, index):
     n_rules = rng.randint(1 if sugeno else 2, 6)
     and_method = rng.choice(T_NORMS)
     or_method = rng.choice(S_NORMS)
-    if AVOID_KNOWN:
-        # The library's known differences (docs/formats.md, "Random FIS files against
-        # Octave"): rule degrees above 1, from 'sum' or a hamacher_sum / einstein_sum rounded
-        # up, and drastic_product implication, which is not monotone in a degree above 1.
-        while or_method in ("sum", "hamacher_sum", "einstein_sum"):
-            or_method = rng.choice(S_NORMS)
     # The toolkit's n-ary drastic norms are right for exactly two values only.
     if n_in < 2:
         if and_method == "drastic_product":
@@ -221,8 +213,6 @@ def generate(seed, index):
         if or_method == "drastic_sum":
             or_method = "max"
     imp_method = rng.choice(T_NORMS)
-    while AVOID_KNOWN and imp_method == "drastic_product":
-        imp_method = rng.choice(T_NORMS)
     agg_method = rng.choice(S_NORMS)
     if not sugeno and agg_method == "drastic_sum" and n_rules != 2:
         agg_method = "max"
@@ -312,7 +302,6 @@ def generate(seed, index):
 
 
 ROWS_PER_FILE = 10
-AVOID_KNOWN = True
 
 
 def write_case(directory, index, text, inputs, rows):
@@ -342,7 +331,7 @@ def run_octave(octave, batch_script, manifests):
 
 
 def parse_octave(path, row_count, output_count):
-    """Per row: a list of (value or None where evalfis fails, tied by rounding)."""
+    """Per row: a list of (value or None where evalfis fails, maximum tied within rounding)."""
     results = []
     with open(path) as f:
         lines = f.read().splitlines()
@@ -395,13 +384,10 @@ def main():
     parser.add_argument("--jobs", type=int, default=2, help="Octave processes")
     parser.add_argument("--failures", help="folder for failing cases (default: ./fis_octave_oracle_failures)")
     parser.add_argument("--keep", help="write every case into this folder and keep it")
-    parser.add_argument("--all", action="store_true",
-                        help="also draw what the library is known to compute differently (see --help)")
     args = parser.parse_args()
 
-    global ROWS_PER_FILE, AVOID_KNOWN
+    global ROWS_PER_FILE
     ROWS_PER_FILE = args.rows
-    AVOID_KNOWN = not args.all
     seed, origin = (args.seed, "--seed") if args.seed is not None else commit_seed(args.source_dir)
     print(f"fis octave oracle: seed {seed} ({origin}), files {args.first}..{args.first + args.count - 1}, "
           f"{args.rows} rows each")
@@ -450,6 +436,8 @@ def main():
                         continue
                     if math.isnan(a):
                         nan_outputs += 1
+                    # Which samples equal the maximum depends on the last bits of the MFs'
+                    # arithmetic, which the library's terms do not reproduce (docs/formats.md).
                     if tied and not agree(a, b):
                         rounding_ties += 1
                         continue
@@ -479,8 +467,7 @@ def main():
     if failing:
         me = os.path.abspath(__file__)
         print(f"{len(failing)} files disagree; cases in {failures_dir}; replay one with:\n"
-              f"  python3 {me} --cli {args.cli} --seed {seed} --rows {args.rows} --first {failing[0]} --count 1"
-              f"{' --all' if args.all else ''}")
+              f"  python3 {me} --cli {args.cli} --seed {seed} --rows {args.rows} --first {failing[0]} --count 1")
         return 1
     print("0 disagreements")
     return 0

@@ -15,6 +15,7 @@
 
 #include "fuzzy/engine.hpp"
 #include "fuzzy/error.hpp"
+#include "fuzzy/io/any_format.hpp"
 #include "fuzzy/io/fis_reader.hpp"
 #include "fuzzy/io/fis_writer.hpp"
 #include "fuzzy/io/fll_writer.hpp"
@@ -139,6 +140,31 @@ TEST_CASE("fis: with octave_sugeno_aggregation the toolkit's own Sugeno tables m
         const fuzzy::Engine from_fis = fuzzy::load_fis_from_string(fuzzy::to_fis(engine), "merged.fis", octave);
         CHECK(max_difference(from_fis, read_table(kDir / "reference" / (std::string(name) + ".tsv"))) <= 1e-12);
         CHECK_THROWS_WITH(fuzzy::to_fll(engine), Catch::Matchers::Contains("(Octave's Sugeno aggregation) as FLL"));
+    }
+}
+
+TEST_CASE("fis: the oracle's cases match evalfis under fis-octave", "[fis][octave]") {
+    // Each file of tests/fis/octave_cases/ is a cause of a difference the random FIS oracle
+    // found (its comment says which, some with a value by hand); NAME.tsv holds evalfis's
+    // outputs on the rows of NAME.in (scripts/octave-fis-cases.m). Read as fis-octave each
+    // must match to rounding, NaN where evalfis fails; read as MATLAB's FIS (the library's
+    // own semantics) each must differ, or the case would not test what it is for.
+    const std::vector<std::string> cases{"sum_or_drastic_implication", "sum_or_negated_sugeno",
+                                         "hamacher_sum_above_one", "bounded_difference_tiny_degree"};
+    for (const std::string& name : cases) {
+        INFO(name);
+        const std::filesystem::path fis = kDir / "octave_cases" / (name + ".fis");
+        const Table table = read_table(kDir / "octave_cases" / (name + ".tsv"));
+        const fuzzy::Engine octave = fuzzy::load_fis(fis, fuzzy::octave_fis_options());
+        CHECK(octave.semantics() == fuzzy::Semantics::octave);
+        const double difference = max_difference(octave, table);
+        std::cout << "fis octave case " << name << ": max difference " << difference << "\n";
+        CHECK(difference <= 1e-12);
+        CHECK(max_difference(fuzzy::load_fis(fis), table) > 1e-6);
+        // The semantics survives JSON (its "semantics" key), with the same numbers.
+        const fuzzy::Engine from_json = fuzzy::load_engine_from_string(fuzzy::to_json(octave), name + ".json");
+        CHECK(from_json.semantics() == fuzzy::Semantics::octave);
+        CHECK(same_behaviour(octave, from_json, table));
     }
 }
 

@@ -254,6 +254,12 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
                                          plan.input_terms.begin() + static_cast<std::ptrdiff_t>(input.term_end));
         }
         plan.fuzzification = CompiledFuzzification::compile(terms_per_input);
+        // Octave semantics: every degree from the term's own formula, which is the toolkit's
+        // arithmetic for trimf and trapmf; the tables' c + a (right - x) + b (x - left) is
+        // an ulp off at some x, enough to tip a drastic_product's "== 1" or a tie.
+        if (octave) {
+            for (CompiledFuzzification::Input& input : plan.fuzzification.inputs) input.piecewise = input.paired = false;
+        }
     }
     for (const OutputVariable& variable : definition.outputs) {
         Plan::Output output;
