@@ -1,9 +1,11 @@
 // fuzzy explain ENGINE.json NAME=VALUE ...: which rules fired, how strongly, and what each
 // contributed to each output.
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cli_common.hpp"
@@ -22,6 +24,41 @@ struct ExplainOptions {
     NumberFormat format;
     std::string svg_path;  ///< empty: no picture
 };
+
+/// A rule's text with each renamed variable shown by the file's own name (display_name: a
+/// FIS file's '1in' rather than the identifier _1in the rule language needs). Rule text puts
+/// blanks between words, parentheses aside. Term names are the engine's (a FIS term's own
+/// name is not kept).
+std::string display_rule(const Engine& engine, const std::string& text) {
+    std::string shown;
+    std::size_t at = 0;
+    while (at < text.size()) {
+        const std::size_t end = std::min(text.find(' ', at), text.size());
+        std::string_view word(text.data() + at, end - at);
+        std::size_t open = 0;
+        while (open < word.size() && word[open] == '(') ++open;
+        std::size_t close = word.size();
+        while (close > open && word[close - 1] == ')') --close;
+        const std::string core(word.substr(open, close - open));
+        const std::string* replacement = nullptr;
+        // A variable is the word before "is" (a term may share a variable's name).
+        const bool variable = text.compare(end, 4, " is ") == 0;
+        for (const InputVariable& input : engine.inputs()) {
+            if (!variable) break;
+            if (input.name == core) replacement = &display_name(input);
+        }
+        for (const OutputVariable& output : engine.outputs()) {
+            if (!variable) break;
+            if (output.name == core) replacement = &display_name(output);
+        }
+        shown.append(word.substr(0, open));
+        shown.append(replacement != nullptr ? *replacement : core);
+        shown.append(word.substr(close));
+        if (end < text.size()) shown.push_back(' ');
+        at = end + 1;
+    }
+    return shown;
+}
 
 void print_explanation(std::ostream& out, const Engine& engine, const std::vector<double>& given,
                        const Explanation& explanation, const NumberFormat& format) {
@@ -42,10 +79,10 @@ void print_explanation(std::ostream& out, const Engine& engine, const std::vecto
         const RuleBlock& block = engine.rule_blocks().at(fired.block);
         const std::string block_name =
             block.name.empty() ? cat({"block ", std::to_string(fired.block + 1)}) : block.name;
-        out << "  " << block_name << " rule " << fired.rule + 1 << ": " << fired.text << '\n';
+        out << "  " << block_name << " rule " << fired.rule + 1 << ": " << display_rule(engine, fired.text) << '\n';
         out << "    activation " << format_number(fired.activation, format) << '\n';
         for (const FiredRule::Contribution& contribution : fired.contributions) {
-            out << "    " << engine.outputs().at(contribution.output).name << " is "
+            out << "    " << display_name(engine.outputs().at(contribution.output)) << " is "
                 << contribution.term << ": value " << format_number(contribution.value, format)
                 << ", share " << format_number(contribution.share, format) << '\n';
         }

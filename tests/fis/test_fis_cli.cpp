@@ -101,6 +101,11 @@ TEST_CASE("fis cli: a FIS file's own names work wherever a variable is named", "
     const RunResult explain = fuzzy_tool({"explain", heart, "LDL-Level=105", "HDL-Level=60"});
     CHECK(contains(explain.out, "  LDL-Level = 105\n"));
     CHECK(contains(explain.out, "  Heart-Disease-Risk = 2.08333333\n"));
+    // The fired rules and their contributions name the variables as the file does too.
+    CHECK(contains(explain.out, "if LDL-Level is "));
+    CHECK(contains(explain.out, " then Heart-Disease-Risk is "));
+    CHECK(contains(explain.out, "    Heart-Disease-Risk is "));
+    CHECK(!contains(explain.out, "LDL_Level"));
     // FIS -> FIS keeps the file's names; JSON has identifiers only (the FIS name is in the
     // description).
     const RunResult fis = fuzzy_tool({"export", heart, "--to", "fis"});
