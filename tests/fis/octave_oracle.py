@@ -413,7 +413,7 @@ def main():
 
     failures_dir = args.failures or os.path.join(os.getcwd(), "fis_octave_oracle_failures")
     shutil.rmtree(failures_dir, ignore_errors=True)  # an earlier run's cases would mislead
-    failing, compared, octave_errors, nan_outputs, rounding_ties = [], 0, 0, 0, 0
+    failing, compared, octave_errors, nan_outputs, tied_outputs = [], 0, 0, 0, 0
     worst = 0.0
     for index, (text, inputs, outputs, rows) in cases.items():
         expected, problem = parse_octave(os.path.join(work, f"{index}.octave"), len(rows), len(outputs))
@@ -436,11 +436,11 @@ def main():
                         continue
                     if math.isnan(a):
                         nan_outputs += 1
-                    # Which samples equal the maximum depends on the last bits of the MFs'
-                    # arithmetic, which the library's terms do not reproduce (docs/formats.md).
-                    if tied and not agree(a, b):
-                        rounding_ties += 1
-                        continue
+                    # Compared like any other: which samples equal the maximum depends on
+                    # the last bits, and fis-octave computes the toolkit's arithmetic
+                    # (Semantics::octave, engine/octave_terms.cpp). Counted, to show they occur.
+                    if tied:
+                        tied_outputs += 1
                     if not (math.isnan(a) or math.isnan(b)):
                         worst = max(worst, abs(a - b) / max(1.0, abs(a), abs(b)))
                     if not agree(a, b):
@@ -461,7 +461,8 @@ def main():
         shutil.rmtree(work, ignore_errors=True)
     elapsed = time.monotonic() - start
     print(f"{args.count} files, {compared} rows; outputs where Octave fails: {octave_errors}, NaN: "
-          f"{nan_outputs}, of-maximum ties decided by rounding (not compared): {rounding_ties}; "
+          f"{nan_outputs}, of-maximum outputs with a sample within 1e-9 of the maximum "
+          f"(ties decided by the last bits, compared): {tied_outputs}; "
           f"largest relative difference {worst:.3g}; generating {generated - start:.1f} s, "
           f"Octave {octave_done - generated:.1f} s, total {elapsed:.1f} s")
     if failing:

@@ -18,7 +18,7 @@ end
 % 1 for an output whose maximum is tied by rounding: a sample within 1e-9 (relative, the
 % comparison tolerance) of the
 % maximum but not equal to it. Which samples count as "at the maximum" there depends on the
-% last bits of the arithmetic, which the library need not reproduce (docs/formats.md).
+% last bits of the arithmetic, which fis-octave reproduces (docs/formats.md); the oracle counts them.
 function ties = rounding_ties (sets)
   ties = zeros (1, columns (sets));
   for o = 1:columns (sets)

@@ -1,4 +1,5 @@
 #include "engine/plan.hpp"
+#include "engine/octave_terms.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,8 +27,22 @@ std::uint32_t to_u32(std::size_t value) { return static_cast<std::uint32_t>(valu
 std::pair<std::uint32_t, std::uint32_t> append_hedges(Plan& plan, const std::vector<Hedge>& hedges) {
     const auto begin = to_u32(plan.hedges.size());
     const bool fuzzylite = plan.semantics == Semantics::fuzzylite;
+    if (plan.semantics == Semantics::octave) {
+        for (const Hedge::Function function : detail::octave_hedges(hedges)) plan.hedges.push_back(function);
+        return {begin, to_u32(plan.hedges.size())};
+    }
     for (const Hedge& hedge : hedges) plan.hedges.push_back(fuzzylite ? detail::fuzzylite_hedge(hedge) : hedge.function());
     return {begin, to_u32(plan.hedges.size())};
+}
+
+// The term a plan evaluates: under octave semantics its Octave-arithmetic twin (owned by the
+// plan), otherwise the variable's own.
+const Term* plan_term(Plan& plan, const std::shared_ptr<const Term>& term, bool octave) {
+    if (!octave) return term.get();
+    std::shared_ptr<const Term> twin = detail::octave_term(term);
+    if (twin == term) return term.get();
+    plan.octave_terms.push_back(std::move(twin));
+    return plan.octave_terms.back().get();
 }
 
 // Emits postfix code; returns the stack depth the expression needs.
@@ -242,7 +257,7 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
             input.clamp_max = input.range.max;
         }
         input.term_begin = plan.input_terms.size();
-        for (const NamedTerm& term : variable.terms) plan.input_terms.push_back(term.shape.get());
+        for (const NamedTerm& term : variable.terms) plan.input_terms.push_back(plan_term(plan, term.shape, octave));
         input.term_end = plan.input_terms.size();
         plan.max_terms_per_input = std::max(plan.max_terms_per_input, variable.terms.size());
         plan.inputs.push_back(input);
@@ -279,7 +294,7 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
             output.combine = Plan::WeightedCombine::sum;
         }
         output.term_begin = plan.output_terms.size();
-        for (const NamedTerm& term : variable.terms) plan.output_terms.push_back(term.shape.get());
+        for (const NamedTerm& term : variable.terms) plan.output_terms.push_back(plan_term(plan, term.shape, octave));
         output.term_end = plan.output_terms.size();
         for (const NamedTerm& term : variable.terms) {
             const auto* function = dynamic_cast<const FunctionTerm*>(term.shape.get());

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -133,6 +134,9 @@ struct Engine::Plan {
     std::vector<const Term*> input_terms;
     std::vector<Output> outputs;
     std::vector<const Term*> output_terms;
+    /// Octave semantics: the terms with the toolkit's arithmetic (engine/octave_terms.hpp) that
+    /// input_terms and output_terms point to in place of the variables' own.
+    std::vector<std::shared_ptr<const Term>> octave_terms;
     std::vector<Instruction> code;
     std::vector<Hedge::Function> hedges;
     std::vector<Consequent> consequents;
