@@ -145,13 +145,24 @@ TEST_CASE("fis: with octave_sugeno_aggregation the toolkit's own Sugeno tables m
 
 TEST_CASE("fis: the oracle's cases match evalfis under fis-octave", "[fis][octave]") {
     // Each file of tests/fis/octave_cases/ is a cause of a difference the random FIS oracle
-    // found (its comment says which, some with a value by hand); NAME.tsv holds evalfis's
+    // found, or the arithmetic they turned on (its comment says which, some with a value by
+    // hand); NAME.tsv holds evalfis's
     // outputs on the rows of NAME.in (scripts/octave-fis-cases.m). Read as fis-octave each
     // must match to rounding, NaN where evalfis fails; read as MATLAB's FIS (the library's
     // own semantics) each must differ, or the case would not test what it is for.
-    const std::vector<std::string> cases{"sum_or_drastic_implication", "sum_or_negated_sugeno",
-                                         "hamacher_sum_above_one", "bounded_difference_tiny_degree"};
-    for (const std::string& name : cases) {
+    struct Case {
+        std::string name;
+        double tolerance;     ///< fis-octave against evalfis
+        double own_differs;   ///< MATLAB's reading differs by more than this somewhere
+    };
+    // mf_arithmetic: every MF type's degree, and hedged ones, to the bit (the library's own
+    // formulas are the same functions, an ulp away at some rows).
+    const std::vector<Case> cases{{"sum_or_drastic_implication", 1e-12, 1e-6},
+                                  {"sum_or_negated_sugeno", 1e-12, 1e-6},
+                                  {"hamacher_sum_above_one", 1e-12, 1e-6},
+                                  {"bounded_difference_tiny_degree", 1e-12, 1e-6},
+                                  {"mf_arithmetic", 0.0, 0.0}};
+    for (const auto& [name, tolerance, own_differs] : cases) {
         INFO(name);
         const std::filesystem::path fis = kDir / "octave_cases" / (name + ".fis");
         const Table table = read_table(kDir / "octave_cases" / (name + ".tsv"));
@@ -159,8 +170,8 @@ TEST_CASE("fis: the oracle's cases match evalfis under fis-octave", "[fis][octav
         CHECK(octave.semantics() == fuzzy::Semantics::octave);
         const double difference = max_difference(octave, table);
         std::cout << "fis octave case " << name << ": max difference " << difference << "\n";
-        CHECK(difference <= 1e-12);
-        CHECK(max_difference(fuzzy::load_fis(fis), table) > 1e-6);
+        CHECK(difference <= tolerance);
+        CHECK(max_difference(fuzzy::load_fis(fis), table) > own_differs);
         // The semantics survives JSON (its "semantics" key), with the same numbers.
         const fuzzy::Engine from_json = fuzzy::load_engine_from_string(fuzzy::to_json(octave), name + ".json");
         CHECK(from_json.semantics() == fuzzy::Semantics::octave);
