@@ -161,6 +161,8 @@ TEST_CASE("fis: the oracle's cases match evalfis under fis-octave", "[fis][octav
                                   {"sum_or_negated_sugeno", 1e-12, 1e-6},
                                   {"hamacher_sum_above_one", 1e-12, 1e-6},
                                   {"bounded_difference_tiny_degree", 1e-12, 1e-6},
+                                  {"sugeno_merge_from_the_left", 1e-12, 1e-6},
+                                  {"negative_area_centroid", 1e-12, 1e-6},
                                   {"mf_arithmetic", 0.0, 0.0}};
     for (const auto& [name, tolerance, own_differs] : cases) {
         INFO(name);

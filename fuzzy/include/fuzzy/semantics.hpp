@@ -25,8 +25,9 @@ enum class Semantics {
     /// kept whenever it is not 0, a negative one (`1 - w` of a degree above 1) included;
     /// merged equal Sugeno values (WeightedDefuzzifier::merge) also merge with the (z 0, w 0)
     /// rows the toolkit keeps for rules that gave the output nothing, and an output with no
-    /// nonzero weight left is NaN (where `evalfis` fails). The FIS reader writes the rest
-    /// into the rules themselves (docs/formats.md, "FIS files as Octave computes them").
+    /// nonzero weight left is NaN (where `evalfis` fails); the terms and hedges of FIS types
+    /// computed with the toolkit's arithmetic, to the bit. The FIS reader writes the toolkit's
+    /// n-ary AndMethod into the rules themselves (docs/engine.md, "Semantics").
     octave,
 };
 

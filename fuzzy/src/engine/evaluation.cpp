@@ -554,6 +554,35 @@ double Evaluation::sampled_centroid(const Plan::Output& output,
     return moment / area;
 }
 
+double Evaluation::octave_centroid(const Plan::Output& output, std::span<const ActivatedTerm> terms) const noexcept {
+    // Centroid::defuzzify's sums without its "area > 0" test: Octave's centroid is
+    // trapz(x, x .* y) / trapz(x, y) even when implied values below 0 (an einstein_product of
+    // a degree above 1) make the area negative; 0/0 is NaN there as here.
+    // The aggregation as the toolkit's: 'max' is Octave's max over the rules' columns, which
+    // include a 0 only for a rule that gave this output nothing (FuzzyOutput folds from 0, so
+    // it differs where every rule fired and every implied value is below 0); the other
+    // s-norms fold from 0 in rule order, as FuzzyOutput does.
+    const IntegralDefuzzifier& centroid = *output.octave_centroid;
+    const bool maximum = output.aggregation == SNorm::maximum();
+    const bool zero_column = terms.size() < plan.rules.size();
+    const FuzzyOutput set{terms, output.aggregation};
+    const auto membership = [&](double x) {
+        if (!maximum || zero_column) return set.membership(x);
+        double y = terms[0].membership(x);
+        for (std::size_t k = 1; k < terms.size(); ++k) y = std::max(y, terms[k].membership(x));
+        return y;
+    };
+    double area = 0.0;
+    double moment = 0.0;
+    for (int i = 0; i < centroid.samples(); ++i) {
+        const double x = centroid.sample_x(i, output.range.min, output.range.max);
+        const double y = centroid.sample_weight(i) * membership(x);
+        area += y;
+        moment += y * x;
+    }
+    return moment / area;
+}
+
 // Defined before its callers so that it is inlined: it runs once per output and evaluation.
 inline double Evaluation::settle(const Plan::Output& output, std::size_t o, double value) const noexcept {
     if (output.lock_previous && std::isfinite(value)) workspace.previous_[o] = value;
@@ -591,7 +620,7 @@ void Evaluation::merged_sums(std::size_t o, double& weighted_sum, double& weight
         pairs[k] = {z, degree};
     }
     // As the toolkit's aggregate_output_sugeno: sorted by z (stable for equal z), runs of
-    // equal z folded from the right with the s-norm, then summed in ascending z.
+    // equal z folded from the left with the s-norm, then summed in ascending z.
     std::stable_sort(pairs, pairs + count,
                      [](const std::pair<double, double>& a, const std::pair<double, double>& b) { return a.first < b.first; });
     weighted_sum = 0.0;
@@ -651,6 +680,9 @@ double Evaluation::defuzzify(std::size_t o) const noexcept {
             case Plan::WeightedCombine::sum: value = weight_sum > 0.0 ? weighted_sum : value; break;
             case Plan::WeightedCombine::other: value = output.weighted->combine(weighted_sum, weight_sum); break;
         }
+    } else if (output.octave_centroid != nullptr) [[unlikely]] {
+        const std::span<const ActivatedTerm> terms = activated(o);
+        if (!terms.empty()) value = octave_centroid(output, terms);
     } else if (!(output.exact && exact_defuzzify(output, value))) {
         // Not exact, or the exact set outgrew its scratch space: the defuzzifier as usual.
         const std::span<const ActivatedTerm> terms = activated(o);

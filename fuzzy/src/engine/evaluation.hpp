@@ -10,17 +10,17 @@ namespace fuzzy {
 
 /// Octave's Sugeno aggregation (aggregate_output_sugeno) over `count` consequents sorted by
 /// their value z (stably): each run of equal z, from the last run to the first, has its
-/// weights folded from the right with `merge`; `run(begin, end, weight)` gets each run and its
+/// weights folded from the left with `merge`; `run(begin, end, weight)` gets each run and its
 /// merged weight. Evaluation::merged_sums() and Engine::explain() both fold with this.
 template <class Z, class W, class Run>
 void fold_equal_values(std::size_t count, Z z, W w, Norm::Function merge, Run run) {
     for (std::size_t end = count; end > 0;) {
         std::size_t begin = end - 1;
+        while (begin > 0 && z(begin - 1) == z(end - 1)) --begin;
+        // From the left, as the toolkit's loop: w(i + 1) = merge(w(i), w(i + 1)). The order
+        // matters for bounded_sum with weights above 1 or below 0 (min(1, -0.5 + 1) + 1 ...).
         double weight = w(begin);
-        while (begin > 0 && z(begin - 1) == z(end - 1)) {
-            --begin;
-            weight = merge(w(begin), weight);
-        }
+        for (std::size_t k = begin + 1; k < end; ++k) weight = merge(weight, w(k));
         run(begin, end, weight);
         end = begin;
     }
@@ -73,6 +73,9 @@ struct Evaluation {
     /// its activated terms.
     [[nodiscard]] double sampled_centroid(const Engine::Plan::Output& output,
                                           std::span<const ActivatedTerm> terms) const noexcept;
+    /// Octave semantics: a sampled Centroid output as the toolkit divides (Output::octave_centroid).
+    [[nodiscard]] double octave_centroid(const Engine::Plan::Output& output,
+                                         std::span<const ActivatedTerm> terms) const noexcept;
     /// Records `value` as output `o`'s value of this evaluation: its previous value when
     /// lock-previous (and finite), and, in an engine whose Function terms read outputs, what
     /// they read from now on. Returns it.

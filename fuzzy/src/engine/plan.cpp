@@ -321,7 +321,11 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         // in rule order. Merging the rules on one term first (the largest degree) is exact
         // only for degrees in [0, 1] and an implication monotone in the degree, and 'sum' and
         // rounding (hamacher_sum near 1) give degrees above 1 (Semantics::octave).
-        if (octave) output.merge_by_max = false;
+        if (octave) {
+            output.merge_by_max = false;
+            const auto* centroid = dynamic_cast<const Centroid*>(output.defuzzifier);
+            if (centroid != nullptr && !centroid->exact()) output.octave_centroid = centroid;
+        }
         plan.outputs.push_back(output);
     }
 

@@ -9,6 +9,7 @@
 
 #include "defuzzifier/piecewise_linear.hpp"
 #include "engine/fuzzification.hpp"
+#include "fuzzy/defuzzifier/integral.hpp"
 #include "fuzzy/engine.hpp"
 
 namespace fuzzy {
@@ -36,6 +37,9 @@ struct Engine::Plan {
         double default_value = 0.0;
         SNorm aggregation = SNorm::maximum();
         const Defuzzifier* defuzzifier = nullptr;
+        /// Octave semantics, a sampled Centroid: trapz(x, x y) / trapz(x, y) whatever the sign
+        /// of the area (degrees above 1 make implied values negative), as the toolkit divides.
+        const IntegralDefuzzifier* octave_centroid = nullptr;
         const WeightedDefuzzifier* weighted = nullptr;  // non-null for Sugeno outputs
         WeightedCombine combine = WeightedCombine::other;  // how `weighted` combines the sums
         bool tsukamoto = false;  // weighted, with z = term->tsukamoto(degree, range)

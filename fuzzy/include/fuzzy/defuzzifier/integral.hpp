@@ -29,7 +29,6 @@ public:
     [[nodiscard]] int samples() const noexcept { return resolution_ > 0 ? resolution_ : kDefaultResolution; }
     [[nodiscard]] Sampling sampling() const noexcept final { return sampling_; }
 
-protected:
     /// The i-th of `samples()` sample points over [minimum, maximum].
     [[nodiscard]] double sample_x(int i, double minimum, double maximum) const noexcept {
         const int n = samples();

@@ -31,7 +31,8 @@ struct FisOptions {
     /// (centroid's 0/0 stays NaN). MATLAB gives the middle of the range for every method.
     bool octave_empty_sets = false;
     /// Octave's toolkit evaluates the rules (Semantics::octave: each fired rule implied on its
-    /// own, negative Sugeno weights kept), and each AND rule's degree is its AndMethod folded
+    /// own, negative Sugeno weights kept, its MF and hedge arithmetic), and each AND rule's
+    /// degree is its AndMethod folded
     /// from 1 as the toolkit's n-ary forms are, T(...T(T(1, mu1), mu2)...): for
     /// bounded_difference, einstein_product and hamacher_product, T(1, mu) is not always mu
     /// (max(0, 1 + 1e-32 - 1) is 0), so such a rule starts with "x is any" (1), x its first
