@@ -11,8 +11,10 @@ shift || true
 # NumPy, pybind11, pytest and Dask, not for whichever python3 comes first on PATH.
 python=()
 if [[ -x /usr/bin/python3 ]]; then python=(-DPython3_EXECUTABLE=/usr/bin/python3); fi
+# The FIS oracle's seed is the commit's (empty clears a pin an older build directory kept):
+# 0 disagreements over 2,000 random files (docs/reliability.md, "FIS against Octave").
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFUZZY_REQUIRE_RSVG=ON \
   -DFUZZY_REQUIRE_PYTHON=ON "${python[@]}" \
-  -DFUZZY_DIFFERENTIAL_FIXED_SEED=051644a990a6 -DFUZZY_FIS_ORACLE_SEED=212857974619779 "$@"
+  -DFUZZY_DIFFERENTIAL_FIXED_SEED=051644a990a6 -DFUZZY_FIS_ORACLE_SEED= "$@"
 cmake --build "$build" -j"$(nproc)"
 ctest --test-dir "$build" -j"$(nproc)" --output-on-failure --timeout 900
