@@ -96,7 +96,7 @@ Engine load_any(const std::string& path, const std::string& format, const std::s
     Engine engine = load_by_format(path, format);
     if (semantics.empty()) return engine;
     const std::optional<Semantics> chosen = find_semantics(semantics);
-    if (!chosen) throw UsageError(cat({"unknown semantics '", semantics, "' (expected own or fuzzylite)"}));
+    if (!chosen) throw UsageError(cat({"unknown semantics '", semantics, "' (expected own, fuzzylite or octave)"}));
     return engine.semantics() == *chosen ? engine : engine.with_semantics(*chosen);
 }
 
@@ -105,9 +105,10 @@ void add_semantics_option(CLI::App& command, std::string& semantics) {
         .add_option("--semantics", semantics,
                     "Whose meaning the engine's numbers have: own (exact comparisons, the default for "
                     "JSON and MATLAB FIS) or fuzzylite (fuzzylite 6's, the default for FLL, FCL and "
-                    "fis-fuzzylite); see docs/engine.md#semantics")
-        ->type_name("own|fuzzylite")
-        ->check(CLI::IsMember({"own", "fuzzylite"}));
+                    "fis-fuzzylite) or octave (Octave's fuzzy-logic-toolkit's, the default for fis-octave); "
+                    "see docs/engine.md#semantics")
+        ->type_name("own|fuzzylite|octave")
+        ->check(CLI::IsMember({"own", "fuzzylite", "octave"}));
 }
 
 
@@ -120,7 +121,9 @@ void add_format_option(CLI::App& command, std::string& format) {
         .add_option("--format", format,
                     "Rule file format: json, fll, fcl or fis (default: by extension, .fll is "
                     "FLL, .fcl is FCL, .fis is FIS as MATLAB reads it, else JSON); fis-octave: "
-                    "Sugeno AggMethod and empty Mamdani sets as Octave's toolkit treats them; fis-fuzzylite: FIS as fuzzylite "
+                    "what Octave's fuzzy-logic-toolkit computes (--semantics octave: each rule implied on its own, "
+                    "its n-ary AndMethod, negative Sugeno weights, its Sugeno AggMethod and empty sets); "
+                    "fis-fuzzylite: FIS as fuzzylite "
                     "means it (its hedge codes, dsigmf, 'function' MFs, Type='tsukamoto' and "
                     "'hybrid', 100 midpoint samples)")
         ->type_name("FORMAT")

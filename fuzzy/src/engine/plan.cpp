@@ -1,4 +1,5 @@
 #include "engine/plan.hpp"
+#include "engine/octave_terms.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,8 +28,22 @@ std::uint32_t to_u32(std::size_t value) { return static_cast<std::uint32_t>(valu
 std::pair<std::uint32_t, std::uint32_t> append_hedges(Plan& plan, const std::vector<Hedge>& hedges) {
     const auto begin = to_u32(plan.hedges.size());
     const bool fuzzylite = plan.semantics == Semantics::fuzzylite;
+    if (plan.semantics == Semantics::octave) {
+        for (const Hedge::Function function : detail::octave_hedges(hedges)) plan.hedges.push_back(function);
+        return {begin, to_u32(plan.hedges.size())};
+    }
     for (const Hedge& hedge : hedges) plan.hedges.push_back(fuzzylite ? detail::fuzzylite_hedge(hedge) : hedge.function());
     return {begin, to_u32(plan.hedges.size())};
+}
+
+// The term a plan evaluates: under octave semantics its Octave-arithmetic twin (owned by the
+// plan), otherwise the variable's own.
+const Term* plan_term(Plan& plan, const std::shared_ptr<const Term>& term, bool octave) {
+    if (!octave) return term.get();
+    std::shared_ptr<const Term> twin = detail::octave_term(term);
+    if (twin == term) return term.get();
+    plan.octave_terms.push_back(std::move(twin));
+    return plan.octave_terms.back().get();
 }
 
 // Emits postfix code; returns the stack depth the expression needs.
@@ -233,6 +248,7 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
     Plan plan;
     plan.semantics = definition.semantics;
     const bool fuzzylite = plan.semantics == Semantics::fuzzylite;
+    const bool octave = plan.semantics == Semantics::octave;
     for (const InputVariable& variable : definition.inputs) {
         Plan::Input input;
         input.range = variable.range;
@@ -242,7 +258,7 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
             input.clamp_max = input.range.max;
         }
         input.term_begin = plan.input_terms.size();
-        for (const NamedTerm& term : variable.terms) plan.input_terms.push_back(term.shape.get());
+        for (const NamedTerm& term : variable.terms) plan.input_terms.push_back(plan_term(plan, term.shape, octave));
         input.term_end = plan.input_terms.size();
         plan.max_terms_per_input = std::max(plan.max_terms_per_input, variable.terms.size());
         plan.inputs.push_back(input);
@@ -254,6 +270,12 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
                                          plan.input_terms.begin() + static_cast<std::ptrdiff_t>(input.term_end));
         }
         plan.fuzzification = CompiledFuzzification::compile(terms_per_input);
+        // Octave semantics: every degree from the term's own formula, which is the toolkit's
+        // arithmetic for trimf and trapmf; the tables' c + a (right - x) + b (x - left) is
+        // an ulp off at some x, enough to tip a drastic_product's "== 1" or a tie.
+        if (octave) {
+            for (CompiledFuzzification::Input& input : plan.fuzzification.inputs) input.piecewise = input.paired = false;
+        }
     }
     for (const OutputVariable& variable : definition.outputs) {
         Plan::Output output;
@@ -273,7 +295,7 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
             output.combine = Plan::WeightedCombine::sum;
         }
         output.term_begin = plan.output_terms.size();
-        for (const NamedTerm& term : variable.terms) plan.output_terms.push_back(term.shape.get());
+        for (const NamedTerm& term : variable.terms) plan.output_terms.push_back(plan_term(plan, term.shape, octave));
         output.term_end = plan.output_terms.size();
         for (const NamedTerm& term : variable.terms) {
             const auto* function = dynamic_cast<const FunctionTerm*>(term.shape.get());
@@ -295,6 +317,15 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
             output.merge_by_max = false;
             output.merge = nullptr;
             if (output.weighted == nullptr) choose_fuzzylite_integral(output);
+        }
+        // Octave's toolkit implies every fired rule on its own and aggregates the implied sets
+        // in rule order. Merging the rules on one term first (the largest degree) is exact
+        // only for degrees in [0, 1] and an implication monotone in the degree, and 'sum' and
+        // rounding (hamacher_sum near 1) give degrees above 1 (Semantics::octave).
+        if (octave) {
+            output.merge_by_max = false;
+            const auto* centroid = dynamic_cast<const Centroid*>(output.defuzzifier);
+            if (centroid != nullptr && !centroid->exact()) output.octave_centroid = centroid;
         }
         plan.outputs.push_back(output);
     }
@@ -367,7 +398,9 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
         plan.chained = plan.chained || instruction.op == Plan::Op::load_output;
     }
     for (Plan::Block& compiled : plan.blocks) {
-        compiled.general = fuzzylite || plan.chained || compiled.activation.method != Activation::Method::general;
+        // Under octave semantics, for the rule order: the grid visits cells in term order.
+        compiled.general = fuzzylite || octave || plan.chained ||
+                           compiled.activation.method != Activation::Method::general;
         if (compiled.general) compiled.grid.reset();
     }
     plan.needs_all_memberships = fuzzylite || std::any_of(plan.blocks.begin(), plan.blocks.end(),

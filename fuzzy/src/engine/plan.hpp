@@ -9,6 +9,7 @@
 
 #include "defuzzifier/piecewise_linear.hpp"
 #include "engine/fuzzification.hpp"
+#include "fuzzy/defuzzifier/integral.hpp"
 #include "fuzzy/engine.hpp"
 
 namespace fuzzy {
@@ -40,6 +41,9 @@ struct Engine::Plan {
         double default_value = 0.0;
         SNorm aggregation = SNorm::maximum();
         const Defuzzifier* defuzzifier = nullptr;
+        /// Octave semantics, a sampled Centroid: trapz(x, x y) / trapz(x, y) whatever the sign
+        /// of the area (degrees above 1 make implied values negative), as the toolkit divides.
+        const IntegralDefuzzifier* octave_centroid = nullptr;
         const WeightedDefuzzifier* weighted = nullptr;  // non-null for Sugeno outputs
         WeightedCombine combine = WeightedCombine::other;  // how `weighted` combines the sums
         bool tsukamoto = false;  // weighted, with z = term->tsukamoto(degree, range)
@@ -129,13 +133,18 @@ struct Engine::Plan {
         bool general = false;
     };
 
-    /// Fuzzylite semantics: evaluate() runs Evaluation::run_fuzzylite() and no fast path is
+    /// Octave semantics: every block general (rule order), nothing merged by max, Sugeno
+    /// weights below 0 kept (Evaluation::fire, merged_sums). Fuzzylite semantics: evaluate()
+    /// runs Evaluation::run_fuzzylite() and no fast path is
     /// built (norms and hedges are fuzzylite's, every block general, nothing merged by max).
     Semantics semantics = Semantics::own;
     std::vector<Input> inputs;
     std::vector<const Term*> input_terms;
     std::vector<Output> outputs;
     std::vector<const Term*> output_terms;
+    /// Octave semantics: the terms with the toolkit's arithmetic (engine/octave_terms.hpp) that
+    /// input_terms and output_terms point to in place of the variables' own.
+    std::vector<std::shared_ptr<const Term>> octave_terms;
     std::vector<Instruction> code;
     std::vector<Hedge::Function> hedges;
     std::vector<Consequent> consequents;
