@@ -15,8 +15,13 @@ namespace fuzzy::detail {
 namespace {
 
 // std::pow called as Octave's `^` and `.^` call it, with the exponent as a run-time value:
-// with a constant 2.0 the compiler writes mu * mu, which is not always pow's result.
-[[gnu::noipa]] double octave_pow(double mu, double exponent) noexcept { return std::pow(mu, exponent); }
+// with a constant 2.0 the compiler writes mu * mu, which is not always pow's result. A
+// volatile copy keeps any compiler from folding it (GCC's noipa attribute did that for GCC
+// only; clang ignored it with a warning).
+double octave_pow(double mu, double exponent) noexcept {
+    const volatile double run_time_exponent = exponent;
+    return std::pow(mu, run_time_exponent);
+}
 double pow_half(double mu) noexcept { return octave_pow(mu, 0.5); }
 double pow_two(double mu) noexcept { return octave_pow(mu, 2.0); }
 double pow_three(double mu) noexcept { return octave_pow(mu, 3.0); }
