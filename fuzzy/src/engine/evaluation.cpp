@@ -639,7 +639,6 @@ void Evaluation::merged_sums(std::size_t o, double& weighted_sum, double& weight
             const double z = pairs[end - 1].first;
             pairs[--write] = {z, phantom && z == 0.0 ? merge(weight, 0.0) : weight};
         });
-    rows = 0;
     for (std::size_t k = write; k < count; ++k) {
         // The toolkit's remove_null_rows: a merged weight of 0 is no row.
         if (pairs[k].second == 0.0) continue;
