@@ -64,6 +64,12 @@ if(PROJECT_IS_TOP_LEVEL AND NOT FUZZY_SANITIZE)
 endif()
 option(FUZZY_BUILD_PYTHON "Build the Python module fuzzyengine (pybind11, NumPy)" ${FUZZY_PYTHON_DEFAULT})
 option(FUZZY_REQUIRE_PYTHON "Fail to configure when the Python module cannot be built (scripts/test.sh sets it)" OFF)
+# Required means built: a build folder first configured where the module could not be built
+# (scripts/paper.sh, with another python3 first on PATH) keeps FUZZY_BUILD_PYTHON=OFF in its
+# cache, and scripts/test.sh must still build the module there once it can.
+if(FUZZY_REQUIRE_PYTHON AND FUZZY_PYTHON_DEFAULT)
+  set(FUZZY_BUILD_PYTHON ON CACHE BOOL "Build the Python module fuzzyengine (pybind11, NumPy)" FORCE)
+endif()
 if(FUZZY_REQUIRE_PYTHON AND NOT FUZZY_BUILD_PYTHON)
   message(FATAL_ERROR "FUZZY_REQUIRE_PYTHON: the Python module needs python3-dev, pybind11-dev and "
                       "python3-numpy (found: Python3 ${Python3_EXECUTABLE}, NumPy ${Python3_NumPy_FOUND}, "
