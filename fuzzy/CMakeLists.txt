@@ -20,7 +20,11 @@ find_package(hwy REQUIRED)
 target_link_libraries(fuzzy PRIVATE hwy::hwy)
 # The vector code rounds as the scalar evaluate() does, operation for operation: GCC must not
 # fuse its multiplies and adds (the AVX2 and AVX-512 targets have FMA, the scalar build not).
-set_source_files_properties(src/engine/batch_simd.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The clipped-envelope centroid (src/defuzzifier/clip_envelope.cpp) is the same template in
+# evaluate() and in the vector batch (src/engine/batch_simd_mamdani.cpp): same rule for both,
+# also in a build whose flags enable FMA for the scalar code.
+set_source_files_properties(src/engine/batch_simd.cpp src/engine/batch_simd_mamdani.cpp
+                            src/defuzzifier/clip_envelope.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(fuzzy PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                       POSITION_INDEPENDENT_CODE ON EXPORT_NAME fuzzy)
 fuzzy_set_warnings(fuzzy)
@@ -61,4 +65,3 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzzyConfig.cmake
 file(RELATIVE_PATH FUZZY_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
 configure_file(cmake/fuzzy.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fuzzy.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzzy.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
-set_source_files_properties(src/defuzzifier/piecewise_linear.cpp src/engine/evaluation.cpp PROPERTIES COMPILE_OPTIONS -g) # TEMP

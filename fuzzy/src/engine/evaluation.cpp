@@ -650,6 +650,16 @@ void Evaluation::merged_sums(std::size_t o, double& weighted_sum, double& weight
 
 bool Evaluation::exact_defuzzify(const Plan::Output& output, double& value) const noexcept {
     const std::size_t terms = output.term_end - output.term_begin;
+    if (output.clip_envelope >= 0) {
+        double u = 0.0;
+        if (!detail::clip_envelope_centroid(plan.clip_envelopes[static_cast<std::size_t>(output.clip_envelope)],
+                                            std::span<const double>(workspace.term_degrees_).subspan(output.term_begin, terms),
+                                            u)) {
+            return false;
+        }
+        value = output.range.min + u;
+        return true;
+    }
     return detail::exact_defuzzify(
         output.exact_kind, plan.exact_corners,
         std::span<const std::uint32_t>(plan.exact_shape_begin).subspan(output.term_begin, terms + 1),

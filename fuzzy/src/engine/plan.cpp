@@ -227,6 +227,16 @@ void build_exact_shapes(Plan& plan, Plan::Output& output) {
     output.exact = true;
     output.exact_kind = *kind;
     output.exact_clip = output.implication == TNorm::minimum().function();
+    if (output.exact_kind == detail::ExactKind::centroid && output.exact_clip) {
+        const std::size_t first = plan.exact_shape_begin.size() - starts.size();
+        std::vector<std::uint32_t> bounds(plan.exact_shape_begin.begin() + static_cast<std::ptrdiff_t>(first),
+                                          plan.exact_shape_begin.end());
+        bounds.push_back(to_u32(plan.exact_corners.size()));
+        if (std::optional<detail::ClipEnvelope> envelope = detail::make_clip_envelope(plan.exact_corners, bounds)) {
+            output.clip_envelope = static_cast<std::int32_t>(plan.clip_envelopes.size());
+            plan.clip_envelopes.push_back(std::move(*envelope));
+        }
+    }
 }
 
 // Fuzzylite semantics: which of its integral algorithms serves an output, at what resolution.

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "defuzzifier/clip_envelope.hpp"
 #include "defuzzifier/piecewise_linear.hpp"
 #include "engine/fuzzification.hpp"
 #include "fuzzy/defuzzifier/integral.hpp"
@@ -73,6 +74,10 @@ struct Engine::Plan {
         bool exact = false;
         detail::ExactKind exact_kind = detail::ExactKind::centroid;
         bool exact_clip = true;
+        // An exact Centroid under Minimum implication whose terms overlap at most
+        // ClipEnvelope::kMaxLines deep: integrated by Plan::clip_envelopes[clip_envelope], the
+        // fixed sequence that the vector batch runs too (-1: the merging integration).
+        std::int32_t clip_envelope = -1;
         // Fuzzylite semantics: which of fuzzylite's integral algorithms, at what resolution
         // (an exact one samples kDefaultResolution midpoints, as our FLL export writes it).
         FuzzyliteIntegral fuzzylite_integral = FuzzyliteIntegral::centroid;
@@ -155,6 +160,7 @@ struct Engine::Plan {
     /// exact_shape_begin[t + 1]) (empty for the terms of outputs that are not exact).
     std::vector<detail::Corner> exact_corners;
     std::vector<std::uint32_t> exact_shape_begin;
+    std::vector<detail::ClipEnvelope> clip_envelopes;
     std::size_t max_stack = 1;
     std::size_t activated_capacity = 0;
     std::size_t max_terms_per_input = 2;  // at least 2: the pair visit reads two slots
