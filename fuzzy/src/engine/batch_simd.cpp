@@ -12,40 +12,16 @@
 #include <limits>
 
 #include "engine/batch_simd.hpp"
+#include "engine/simd_paired_fuzzify-inl.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace fuzzy::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-using D = hn::ScalableTag<double>;
-using DI = hn::RebindToSigned<D>;
-using V = hn::Vec<D>;
-using VI = hn::Vec<DI>;
-
 struct Level {
     V degree0, degree1;
     VI offset0, offset1;
 };
-
-// table[index] per lane, for a table of `size` entries padded with zeros to a multiple of
-// kPieceTable: in-register permutes when it fits two AVX-512 vectors, else a gather (on AVX2
-// a table of at most 4 entries, an input with one breakpoint, is too rare to matter).
-template <class DT, class T>
-HWY_INLINE hn::Vec<DT> lookup(DT dt, const T* HWY_RESTRICT table, [[maybe_unused]] std::size_t size, VI index) {
-#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
-    static_assert(SimdSugenoGrid::kPieceTable == 16);
-    if (size <= 16) {  // vpermt2pd / vpermt2q: 16 entries from two registers
-        const auto low = hn::LoadU(dt, table);
-        const auto high = hn::LoadU(dt, table + 8);
-        if constexpr (sizeof(T) == 8 && hwy::IsFloat<T>()) {
-            return hn::Vec<DT>{_mm512_permutex2var_pd(low.raw, index.raw, high.raw)};
-        } else {
-            return hn::Vec<DT>{_mm512_permutex2var_epi64(low.raw, index.raw, high.raw)};
-        }
-    }
-#endif
-    return hn::GatherIndex(dt, table, index);
-}
 
 // expand_pairs() of evaluation.cpp, one row per lane: every combination of the terms of
 // `count` levels as (cell offset, degree), in the order nested loops visit them.
@@ -68,63 +44,6 @@ HWY_INLINE void expand(const Level* levels, std::size_t count, V* degrees, VI* c
     }
 }
 
-// The columns of `lanes` rows of `width` values (row-major): deinterleaving loads for up to
-// four inputs, gathers beyond.
-constexpr std::size_t kMaxLoadedColumns = 4;
-HWY_INLINE void load_columns(const double* HWY_RESTRICT block, std::size_t width, V* columns) {
-    const D d;
-    switch (width) {
-        case 1: columns[0] = hn::LoadU(d, block); break;
-        case 2: hn::LoadInterleaved2(d, block, columns[0], columns[1]); break;
-        case 3: hn::LoadInterleaved3(d, block, columns[0], columns[1], columns[2]); break;
-        case 4: hn::LoadInterleaved4(d, block, columns[0], columns[1], columns[2], columns[3]); break;
-        default: break;
-    }
-}
-
-// The degrees of both entries of input `input`'s piece at x, as fuzzify_paired() computes
-// them, and the piece's index in the input's tables.
-struct Fuzzified {
-    V degree0, degree1;
-    VI piece;
-};
-HWY_INLINE Fuzzified fuzzify(const SimdSugenoGrid& grid, const SimdSugenoGrid::Input& input, V x) {
-    const D d;
-    const DI di;
-    const V zero = hn::Zero(d);
-    // Infinities become the range's ends, finite values are clamped (NaN rows are redone by
-    // the caller; here they just take some valid piece).
-    const auto finite = hn::Le(hn::Abs(x), hn::Set(d, std::numeric_limits<double>::max()));
-    const V infinite = hn::IfThenElse(hn::Gt(x, zero), hn::Set(d, input.range_max), hn::Set(d, input.range_min));
-    const V lower = hn::Set(d, input.clamp_min);
-    const V upper = hn::Set(d, input.clamp_max);
-    V clamped = hn::IfThenElse(hn::Lt(x, lower), lower, x);            // std::max(x, lower)
-    clamped = hn::IfThenElse(hn::Lt(upper, clamped), upper, clamped);  // std::min(., upper)
-    x = hn::IfThenElse(finite, clamped, infinite);
-    // 2 * #(b < x) + (x is a breakpoint): counted in doubles (small integers, exact).
-    const V one = hn::Set(d, 1.0);
-    V count = zero;
-    const double* breakpoints = grid.breakpoints.data() + input.breakpoint_begin;
-    for (std::uint32_t j = 0; j < input.breakpoint_count; ++j) {
-        const V b = hn::Set(d, breakpoints[j]);
-        count = hn::Add(count, hn::IfThenElseZero(hn::Lt(b, x), one));
-        count = hn::Add(count, hn::IfThenElseZero(hn::Le(b, x), one));
-    }
-    const VI piece = hn::ConvertTo(di, count);
-    const std::size_t at = input.piece_begin;
-    const std::size_t size = input.piece_count;
-    const V to_right = hn::Sub(lookup(d, grid.right.data() + at, size, piece), x);
-    const V from_left = hn::Sub(x, lookup(d, grid.left.data() + at, size, piece));
-    // c + a * to_right + b * from_left, rounded as the scalar code (no FMA)
-    const V degree0 = hn::Add(hn::Add(lookup(d, grid.c0.data() + at, size, piece),
-                                      hn::Mul(lookup(d, grid.a0.data() + at, size, piece), to_right)),
-                              hn::Mul(lookup(d, grid.b0.data() + at, size, piece), from_left));
-    const V degree1 = hn::Add(hn::Add(lookup(d, grid.c1.data() + at, size, piece),
-                                      hn::Mul(lookup(d, grid.a1.data() + at, size, piece), to_right)),
-                              hn::Mul(lookup(d, grid.b1.data() + at, size, piece), from_left));
-    return Fuzzified{degree0, degree1, piece};
-}
-
 // The outputs of one vector of rows from the sums, as evaluate() finishes a sole grid.
 HWY_INLINE void finish(const SimdSugenoGrid& grid, V weighted, V weights, double* HWY_RESTRICT out) {
     const D d;
@@ -136,23 +55,6 @@ HWY_INLINE void finish(const SimdSugenoGrid& grid, V weighted, V weights, double
                              hn::Set(d, std::numeric_limits<double>::quiet_NaN()));
     value = hn::IfThenElse(hn::IsNaN(value), hn::Set(d, grid.default_value), value);
     hn::StoreU(value, d, out);
-}
-
-// Flags the rows of one vector that have a NaN input, for the caller to evaluate.
-// Flags the rows of one vector that have a NaN input, for the caller to evaluate; returns
-// how many.
-template <class Mask>
-HWY_INLINE std::size_t flag_nan_rows(Mask nan_lanes, const double* block, std::size_t width, std::uint8_t* flags) {
-    const D d;
-    if (hn::AllFalse(d, nan_lanes)) [[likely]] return 0;
-    std::size_t flagged = 0;
-    for (std::size_t lane = 0; lane < hn::Lanes(d); ++lane) {
-        bool nan = false;
-        for (std::size_t i = 0; i < width; ++i) nan = nan || std::isnan(block[lane * width + i]);
-        flags[lane] = nan ? 1 : 0;
-        flagged += nan ? 1 : 0;
-    }
-    return flagged;
 }
 
 #if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
@@ -183,27 +85,19 @@ SimdRowsDone cube_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRI
     const D d;
     const DI di;
     constexpr std::size_t kLanes = 8;
-    const std::size_t width = grid.input_count;
-    const VI row_offsets = hn::Mul(hn::Iota(di, 0), hn::Set(di, static_cast<std::int64_t>(width)));
+    const std::size_t width = grid.paired.input_count;
     const V weight = hn::Set(d, grid.weight);
     const double* HWY_RESTRICT cubes = grid.cubes.front().corner;
-    std::array<V, kMaxLoadedColumns> columns;
     alignas(64) std::int64_t bases[kLanes];
     std::size_t r = 0;
     std::size_t flagged = 0;
     for (; r + kLanes <= rows; r += kLanes) {
-        const double* block = inputs + r * width;
-        if (width <= kMaxLoadedColumns) load_columns(block, width, columns.data());
-        const auto column = [&](std::size_t i) {
-            return width <= kMaxLoadedColumns ? columns[i] : hn::GatherIndex(d, block + i, row_offsets);
-        };
-        auto nan_lanes = hn::IsNaN(column(0));
-        for (std::size_t i = 1; i < width; ++i) nan_lanes = hn::Or(nan_lanes, hn::IsNaN(column(i)));
+        const RowBlock block(inputs + r * width, width);
         std::array<Fuzzified, 4> levels;
         VI base = hn::Zero(di);
         for (std::size_t k = 0; k < 4; ++k) {
-            const SimdSugenoGrid::Input& input = grid.inputs[grid.grid_inputs[k]];
-            levels[k] = fuzzify(grid, input, column(grid.grid_inputs[k]));
+            const SimdPairedInputs::Input& input = grid.paired.inputs[grid.grid_inputs[k]];
+            levels[k] = fuzzify(grid.paired, input, block.column(grid.grid_inputs[k]));
             base = hn::Add(base, lookup(di, grid.cube_offset.data() + input.piece_begin, input.piece_count,
                                         levels[k].piece));
         }
@@ -231,7 +125,7 @@ SimdRowsDone cube_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRI
             }
         }
         finish(grid, weighted, weights, outputs + r);
-        flagged += flag_nan_rows(nan_lanes, block, width, nan_rows + r);
+        flagged += flag_rows(block.nan_lanes, nan_rows + r);
     }
     return SimdRowsDone{r, flagged};
 }
@@ -244,26 +138,18 @@ SimdRowsDone sugeno_grid_rows(const SimdSugenoGrid& grid, const double* HWY_REST
     const DI di;
     const std::size_t lanes = hn::Lanes(d);
     const std::size_t dims = grid.grid_inputs.size();
-    const std::size_t width = grid.input_count;
-    const VI row_offsets = hn::Mul(hn::Iota(di, 0), hn::Set(di, static_cast<std::int64_t>(width)));
+    const std::size_t width = grid.paired.input_count;
     const V zero = hn::Zero(d);
     const V weight = hn::Set(d, grid.weight);
     const double* HWY_RESTRICT sums = grid.cell_sums.data();
     std::array<Level, 6> levels;
-    std::array<V, kMaxLoadedColumns> columns;
     std::size_t r = 0;
     std::size_t flagged = 0;
     for (; r + lanes <= rows; r += lanes) {
-        const double* block = inputs + r * width;
-        if (width <= kMaxLoadedColumns) load_columns(block, width, columns.data());
-        const auto column = [&](std::size_t i) {
-            return width <= kMaxLoadedColumns ? columns[i] : hn::GatherIndex(d, block + i, row_offsets);
-        };
-        auto nan_lanes = hn::IsNaN(column(0));
-        for (std::size_t i = 1; i < width; ++i) nan_lanes = hn::Or(nan_lanes, hn::IsNaN(column(i)));
+        const RowBlock block(inputs + r * width, width);
         for (std::size_t k = 0; k < dims; ++k) {
-            const SimdSugenoGrid::Input& input = grid.inputs[grid.grid_inputs[k]];
-            const Fuzzified f = fuzzify(grid, input, column(grid.grid_inputs[k]));
+            const SimdPairedInputs::Input& input = grid.paired.inputs[grid.grid_inputs[k]];
+            const Fuzzified f = fuzzify(grid.paired, input, block.column(grid.grid_inputs[k]));
             levels[k] = Level{f.degree0, f.degree1,
                               lookup(di, grid.offset0.data() + input.piece_begin, input.piece_count, f.piece),
                               lookup(di, grid.offset1.data() + input.piece_begin, input.piece_count, f.piece)};
@@ -295,7 +181,7 @@ SimdRowsDone sugeno_grid_rows(const SimdSugenoGrid& grid, const double* HWY_REST
             }
         }
         finish(grid, weighted, weights, outputs + r);
-        flagged += flag_nan_rows(nan_lanes, block, width, nan_rows + r);
+        flagged += flag_rows(block.nan_lanes, nan_rows + r);
     }
     return SimdRowsDone{r, flagged};
 }

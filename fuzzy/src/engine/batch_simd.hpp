@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/plan.hpp"
+#include "engine/simd_paired_inputs.hpp"
 
 namespace fuzzy::detail {
 
@@ -13,42 +14,19 @@ namespace fuzzy::detail {
 /// block of at most 6 variables, a plain WeightedAverage output) laid out for evaluating
 /// several rows at once, one row per vector lane. Built once, by compile_plan()
 /// (Plan::simd_grid); self-contained (the cell sums are copied), so engines sharing the plan
-/// share it.
-///
-/// The layout avoids memory gathers wherever the tables are small (a gather of 8 lanes costs
-/// about as much as 8 loads):
-///  - the piece of x is counted, not searched: with breakpoints b_j strictly increasing,
-///    piece = #(b_j < x) + #(b_j <= x) is the scalar path's 2 * below + on_breakpoint
-///    (CompiledFuzzification::View::fuzzify), two compares per breakpoint against broadcast
-///    constants;
-///  - each per-piece field is a table of at most kPieceTable entries, read with one
-///    in-register permute on AVX-512 (vpermt2pd over two registers); larger tables, and
-///    narrower targets, gather;
-///  - a piece with no nonzero term (count 0) has all coefficients 0, so its degrees are
-///    exactly +0 and the grid adds nothing, as evaluate()'s early return does;
+/// share it. The inputs are fuzzified from `paired` (engine/simd_paired_inputs.hpp: pieces
+/// counted by compares, piece fields read by in-register permutes); then:
+///  - a piece with no nonzero term has degrees exactly +0, so the grid adds nothing, as
+///    evaluate()'s early return does;
 ///  - when every cell's weight is the same (all rules of weight 1 filling the grid, as the
 ///    MVFF bases do) the weight sum multiplies that constant instead of gathering it.
 /// What remains is the cell's weight * constant, one gather per visited cell; or, for a
 /// 4-level grid on AVX-512 (the 210-rule base), none: see `cubes`.
 struct SimdSugenoGrid {
-    /// Entries per piece table; pieces beyond it are gathered.
-    static constexpr std::size_t kPieceTable = 16;
-    /// Breakpoints per input counted by compares; inputs with more leave the SIMD path.
-    static constexpr std::size_t kMaxBreakpoints = 64;
-
-    struct Input {
-        double clamp_min, clamp_max, range_min, range_max;
-        std::uint32_t breakpoint_begin, breakpoint_count;  // into breakpoints
-        std::uint32_t piece_begin, piece_count;  // into the piece tables; begin is a multiple of kPieceTable
-    };
-    std::size_t input_count = 0;  // the row width
-    std::vector<Input> inputs;
+    SimdPairedInputs paired;
     std::vector<std::uint32_t> grid_inputs;  // grid level k reads input grid_inputs[k]
-    std::vector<double> breakpoints;
-    // Per piece: its ends and both entries' coefficients; offsets are term * the grid level's
-    // stride in doubles of cell_sums (0 for inputs outside the grid). Each input's tables are
-    // padded with zeros to a multiple of kPieceTable, so that two vectors load them whole.
-    std::vector<double> left, right, a0, a1, b0, b1, c0, c1;
+    // Per piece of `paired`: offsets of its terms, term * the grid level's stride in doubles
+    // of cell_sums (0 for inputs outside the grid), padded as `paired`'s tables.
     std::vector<std::int64_t> offset0, offset1;
     std::vector<double> cell_sums;  // the grid's, copied: per cell weight * constant, then weight
     /// The cube layout, when every level's two terms are neighbours (term[1] = term[0] + 1
@@ -72,12 +50,6 @@ struct SimdSugenoGrid {
 
 /// The SIMD tables of a compiled plan when it is such a grid, else null.
 std::shared_ptr<const SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& plan);
-
-/// What simd_sugeno_grid_rows() left to the caller.
-struct SimdRowsDone {
-    std::size_t rows = 0;     // rows [0, rows) were evaluated (a multiple of the vector width)
-    std::size_t flagged = 0;  // how many of them have a NaN input (their flag is set)
-};
 
 /// Evaluates rows (row-major, input_count values each) into outputs (one per row), several
 /// at a time with the widest vector instructions the CPU has (Highway's dynamic dispatch),

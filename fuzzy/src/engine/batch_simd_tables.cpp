@@ -63,7 +63,6 @@ std::shared_ptr<const SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& 
     const CompiledFuzzification& compiled = plan.fuzzification;
     if (compiled.paired_inputs.size() != plan.inputs.size()) return nullptr;
     SimdSugenoGrid grid;
-    grid.input_count = plan.inputs.size();
     const std::vector<double>& sums = block.grid->cell_sums;
     grid.cell_sums = sums;
     grid.default_value = output.default_value;
@@ -81,51 +80,21 @@ std::shared_ptr<const SimdSugenoGrid> make_simd_sugeno_grid(const Engine::Plan& 
         stride_of[block.grid->variables[k]] = block.grid->sum_strides[k];
     }
     bool neighbours = true;  // on every grid input, term[1] = term[0] + 1 where both are nonzero
-    for (std::size_t i = 0; i < compiled.paired_inputs.size(); ++i) {
-        const CompiledFuzzification::PairedInput& p = compiled.paired_inputs[i];
-        const CompiledFuzzification::Input& input = compiled.inputs[i];
-        const std::size_t breakpoints = input.breakpoint_end - input.breakpoint_begin;
-        if (breakpoints > SimdSugenoGrid::kMaxBreakpoints) return nullptr;
-        const std::size_t piece_count = 2 * breakpoints + 1;
-        grid.inputs.push_back(SimdSugenoGrid::Input{
-            p.clamp_min, p.clamp_max, p.range_min, p.range_max, static_cast<std::uint32_t>(grid.breakpoints.size()),
-            static_cast<std::uint32_t>(breakpoints), static_cast<std::uint32_t>(grid.left.size()),
-            static_cast<std::uint32_t>(piece_count)});
-        for (std::size_t j = 0; j < breakpoints; ++j) {
-            const double b = compiled.breakpoints[input.breakpoint_begin + j];
-            // Counting needs them strictly increasing (compile() sorts and dedups them).
-            if (j > 0 && !(grid.breakpoints.back() < b)) return nullptr;
-            grid.breakpoints.push_back(b);
-        }
-        for (std::size_t q = p.piece_begin; q < p.piece_begin + piece_count; ++q) {
-            const CompiledFuzzification::PairedPiece& piece = compiled.paired_pieces[q];
-            // A piece with no nonzero term: degrees exactly +0 (0 + 0 * finite + 0 * finite).
-            const bool none = piece.count == 0;
-            grid.left.push_back(none ? 0.0 : piece.left);
-            grid.right.push_back(none ? 0.0 : piece.right);
-            grid.a0.push_back(none ? 0.0 : piece.a[0]);
-            grid.a1.push_back(none ? 0.0 : piece.a[1]);
-            grid.b0.push_back(none ? 0.0 : piece.b[0]);
-            grid.b1.push_back(none ? 0.0 : piece.b[1]);
-            grid.c0.push_back(none ? 0.0 : piece.c[0]);
-            grid.c1.push_back(none ? 0.0 : piece.c[1]);
-            grid.offset0.push_back(static_cast<std::int64_t>(piece.term[0]) * stride_of[i]);
-            grid.offset1.push_back(static_cast<std::int64_t>(piece.term[1]) * stride_of[i]);
-            // stride_of counts doubles of cell_sums (2 per cell); a cube is 16 doubles.
-            grid.cube_offset.push_back(static_cast<std::int64_t>(piece.term[0]) * stride_of[i] * 8);
-            neighbours = neighbours && (piece.count < 2 || piece.term[1] == piece.term[0] + 1);
-        }
-        // Zero padding to the next multiple of the table size (never indexed).
-        while (grid.left.size() % SimdSugenoGrid::kPieceTable != 0) {
-            for (std::vector<double>* field :
-                 {&grid.left, &grid.right, &grid.a0, &grid.a1, &grid.b0, &grid.b1, &grid.c0, &grid.c1}) {
-                field->push_back(0.0);
+    const bool built = build_simd_paired_inputs(
+        compiled, grid.paired, [&](std::size_t i, const CompiledFuzzification::PairedPiece* piece) {
+            if (piece == nullptr) {  // padding
+                grid.offset0.push_back(0);
+                grid.offset1.push_back(0);
+                grid.cube_offset.push_back(0);
+                return;
             }
-            grid.offset0.push_back(0);
-            grid.offset1.push_back(0);
-            grid.cube_offset.push_back(0);
-        }
-    }
+            grid.offset0.push_back(static_cast<std::int64_t>(piece->term[0]) * stride_of[i]);
+            grid.offset1.push_back(static_cast<std::int64_t>(piece->term[1]) * stride_of[i]);
+            // stride_of counts doubles of cell_sums (2 per cell); a cube is 16 doubles.
+            grid.cube_offset.push_back(static_cast<std::int64_t>(piece->term[0]) * stride_of[i] * 8);
+            neighbours = neighbours && (piece->count < 2 || piece->term[1] == piece->term[0] + 1);
+        });
+    if (!built) return nullptr;
     if (neighbours && grid.uniform_weight && grid.grid_inputs.size() == 4) add_cubes(plan, grid);
     return std::make_shared<const SimdSugenoGrid>(std::move(grid));
 }
