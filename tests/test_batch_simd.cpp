@@ -13,6 +13,7 @@
 
 #include "fuzzy/engine.hpp"
 #include "fuzzy/io/json_loader.hpp"
+#include "support/random_mamdani.hpp"
 
 // evaluate_batch() runs a sole Sugeno grid (the 210-rule MVFF base) several rows per vector
 // instruction (src/engine/batch_simd.cpp, Highway's runtime dispatch). It must give, bit for
@@ -177,7 +178,38 @@ void check_random_grids(int count, std::size_t rows) {
     }
 }
 
+// Random piecewise-linear Mamdani engines (tests/support/random_mamdani.hpp): most take the
+// vector path; those with hedges or product implication, or whose terms overlap more than
+// the envelope takes, run row by row, and must equal evaluate() all the same.
+void check_random_mamdani(int count, std::size_t rows) {
+    std::mt19937_64 rng(20261219);
+    int vector = 0;
+    int plain = 0;
+    for (int k = 0; k < count; ++k) {
+        fuzzy_test::RandomMamdaniOptions options;
+        options.hedges = k % 8 == 5;
+        options.product = k % 8 == 6;
+        const std::string json = fuzzy_test::random_mamdani(rng, options);
+        const fuzzy::Engine engine = fuzzy::load_engine_from_string(json, "random");
+        const bool vectorized = engine.batch_path().starts_with("vector, piecewise-linear Mamdani");
+        vector += vectorized ? 1 : 0;
+        if (!options.hedges && !options.product) {
+            ++plain;
+        } else if (options.product || json.find(" very ") != std::string::npos) {
+            INFO(json);
+            CHECK_FALSE(vectorized);  // what the vector code does not serve stays off it
+        }
+        check_batch_bitwise(engine, rows, 2026 + static_cast<std::uint64_t>(k));
+    }
+    // The family reaches the vector code: not a test that passes by never taking it.
+    CHECK(vector >= plain / 2);
+}
+
 }  // namespace
+
+TEST_CASE("SIMD batch of random piecewise-linear Mamdani engines equals evaluate() bitwise", "[batch][simd]") {
+    check_random_mamdani(96, 10'000);
+}
 
 TEST_CASE("SIMD batch of the 210-rule Sugeno grid equals evaluate() bitwise on 10^6 rows", "[batch][simd]") {
     check_batch_bitwise(fuzzy::load_engine(kRules + "/collision_avoidance.json"), 1'000'000);
@@ -196,10 +228,14 @@ TEST_CASE("SIMD batch equals evaluate() bitwise on every instruction set this CP
         INFO(hwy::TargetName(target));
         check_batch_bitwise(fuzzy::load_engine(kRules + "/collision_avoidance.json"), 100'000);
         check_random_grids(16, 5'000);
+        check_batch_bitwise(fuzzy::load_engine(kRules + "/track_keeping.json"), 100'000);
+        check_random_mamdani(24, 2'000);
     }
     hwy::SetSupportedTargetsForTest(0);  // back to what the CPU supports
 }
 
-TEST_CASE("Batch of the 3-rule piecewise-linear Mamdani base equals evaluate() bitwise on 10^6 rows", "[batch][simd]") {
-    check_batch_bitwise(fuzzy::load_engine(kRules + "/track_keeping.json"), 1'000'000);
+TEST_CASE("SIMD batch of the 3-rule piecewise-linear Mamdani base equals evaluate() bitwise on 10^6 rows", "[batch][simd]") {
+    const fuzzy::Engine engine = fuzzy::load_engine(kRules + "/track_keeping.json");
+    CHECK(engine.batch_path().starts_with("vector, piecewise-linear Mamdani"));
+    check_batch_bitwise(engine, 1'000'000);
 }

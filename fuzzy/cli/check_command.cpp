@@ -116,6 +116,7 @@ void print_summary(std::ostream& out, const Engine& engine) {
         if (block.activation != Activation{}) out << ", activation " << to_fll(block.activation);
         out << '\n';
     }
+    out << "batch: " << engine.batch_path() << '\n';
     out << "ok: " << engine.inputs().size() << " inputs, " << engine.outputs().size()
         << " outputs, " << engine.rule_count() << " rules\n";
 }

@@ -69,6 +69,7 @@ TEST_CASE("cli: check prints the engine summary", "[cli][check]") {
     CHECK(contains(out, "  alpha [0, 1], aggregation Maximum, defuzzifier Centroid (exact), default nan, 3 terms\n"));
     CHECK(contains(out, "    B: Triangle 0.5 1 1\n"));
     CHECK(contains(out, "  eq6: 3 rules, conjunction Minimum, disjunction Maximum, implication Minimum\n"));
+    CHECK(contains(out, "batch: vector, piecewise-linear Mamdani\n"));
     CHECK(contains(out, "ok: 1 inputs, 2 outputs, 3 rules\n"));
 }
 
@@ -88,6 +89,7 @@ TEST_CASE("cli: check summarises the Takagi-Sugeno table base", "[cli][check]") 
     CHECK(contains(result.out, "  theta [-180, 180] deg, lock-range, 7 terms\n"));
     CHECK(contains(result.out, "  psi_ca [-90, 90] deg, defuzzifier WeightedAverage, default 0"));
     CHECK(contains(result.out, "  table1: 210 rules, conjunction Minimum"));
+    CHECK(contains(result.out, "batch: vector, Sugeno grid\n"));
     CHECK(contains(result.out, "ok: 4 inputs, 1 outputs, 210 rules\n"));
 }
 

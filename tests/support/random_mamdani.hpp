@@ -80,7 +80,10 @@ inline std::string random_output_term(std::mt19937_64& rng, double lo, double hi
                          number_text(std::uniform_real_distribution<double>(0, 1)(rng)) + ", " + number_text(p[2]) +
                          ", 1, " + number_text(p[3]) + ", 0";
             break;
-        default: type = "Rectangle"; parameters = number_text(p[0]) + ", " + number_text(p[2]); break;
+        default:
+            type = "Rectangle";
+            parameters = number_text(p[0]) + ", " + number_text(std::max(p[2], p[0] + 0.01 * span));
+            break;
     }
     return R"("type": ")" + type + R"(", "parameters": [)" + parameters + R"(], "height": )" + height;
 }
@@ -102,7 +105,34 @@ inline std::string random_mamdani(std::mt19937_64& rng, const RandomMamdaniOptio
         std::vector<double> vertices;
         std::string terms;
         std::string previous;
-        for (std::size_t t = 0; t < output_terms[o]; ++t) {
+        // Half the outputs a partition, as most bases have: each term overlaps its neighbours
+        // only (the envelope's usual case), with a shoulder, a plateau or a lower height at times.
+        const bool partition = rng() % 2 == 0;
+        if (partition) {
+            std::vector<double> knots;
+            const double span = hi - lo;
+            for (std::size_t k = 0; k < output_terms[o] + 2; ++k) {
+                knots.push_back(std::uniform_real_distribution<double>(lo - 0.05 * span, hi + 0.05 * span)(rng));
+            }
+            std::sort(knots.begin(), knots.end());
+            for (std::size_t t = 0; t < output_terms[o]; ++t) {
+                const double a = knots[t];
+                const double b = knots[t + 1];
+                const double c = knots[t + 2];
+                std::string shape;
+                switch (rng() % 4) {
+                    case 0: shape = R"("type": "Trapezoid", "parameters": [)" + number_text(a) + ", " + number_text(b) + ", " +
+                                    number_text(0.5 * (b + c)) + ", " + number_text(c) + "]"; break;
+                    case 1: shape = t == 0 ? R"("type": "Ramp", "parameters": [)" + number_text(b) + ", " + number_text(a) + "]"
+                                           : R"("type": "Ramp", "parameters": [)" + number_text(b) + ", " + number_text(c) + "]"; break;
+                    default: shape = R"("type": "Triangle", "parameters": [)" + number_text(a) + ", " + number_text(b) + ", " +
+                                     number_text(c) + "]"; break;
+                }
+                if (rng() % 4 == 0) shape += R"(, "height": )" + number_text(std::uniform_real_distribution<double>(0.3, 1.0)(rng));
+                terms += std::string(t ? ", " : "") + R"({"name": "o)" + std::to_string(t) + R"(", )" + shape + "}";
+            }
+        }
+        for (std::size_t t = 0; !partition && t < output_terms[o]; ++t) {
             // Now and then a twin of the term before: identical terms.
             const std::string shape = !previous.empty() && rng() % 8 == 0
                                           ? previous

@@ -127,6 +127,12 @@ public:
     void evaluate_batch(std::span<const double> inputs, std::span<double> outputs,
                         unsigned threads = 1) const;
 
+    /// How evaluate_batch() runs this engine: "vector, Sugeno grid" or "vector,
+    /// piecewise-linear Mamdani" (several rows per vector instruction, the widest instruction
+    /// set of this CPU chosen at run time; results bitwise those of evaluate()), or "row by
+    /// row". docs/engine.md says which engines take a vector path.
+    [[nodiscard]] std::string batch_path() const;
+
     /// Convenience: allocates a workspace and the result.
     [[nodiscard]] std::vector<double> evaluate(std::span<const double> inputs) const;
 

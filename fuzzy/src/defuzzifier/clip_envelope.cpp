@@ -144,7 +144,59 @@ bool clip_envelope_centroid(const ClipEnvelope& envelope, std::span<const double
     for (const double degree : degrees) {
         if (!(degree < std::numeric_limits<double>::infinity()) && degree > 0.0) return false;
     }
-    u = ClipEnvelopeKernel<ScalarOps>::centroid<true>(envelope, degrees.data());
+    // The vector side's sums with what adds exactly +0 left out: lines whose term has no
+    // degree (the floor, bending nothing), candidates outside their interval (pieces of
+    // width zero). What is left is added in the same order, by the same primitives.
+    using Kernel = ClipEnvelopeKernel<ScalarOps>;
+    constexpr std::size_t kMax = ClipEnvelope::kMaxLines;
+    double twice_area = 0.0;
+    double six_moment = 0.0;
+    std::array<double, kMax> a{}, s{}, h{}, inv_s{};
+    std::array<double, kMax * kMax> at{};
+    for (const ClipEnvelope::Interval& span : envelope.intervals) {
+        std::size_t lines = 0;
+        for (std::size_t i = span.line_begin; i < span.line_begin + span.line_count; ++i) {
+            const ClipEnvelope::Line& line = envelope.lines[i];
+            const double degree = degrees[line.term];
+            if (!(degree > 0.0)) continue;
+            a[lines] = line.a;
+            s[lines] = line.s;
+            inv_s[lines] = line.inv_s;
+            h[lines] = degree;
+            ++lines;
+        }
+        if (lines == 0) continue;
+        std::size_t count = 0;
+        for (std::size_t i = 0; i < lines; ++i) {
+            for (std::size_t j = 0; j < lines; ++j) {
+                const double u = Kernel::candidate(h[j], a[i], inv_s[i]);
+                if (0.0 < u && u < span.width) {
+                    // Insertion into the sorted prefix: at most 9 values.
+                    std::size_t k = count++;
+                    for (; k > 0 && u < at[k - 1]; --k) at[k] = at[k - 1];
+                    at[k] = u;
+                }
+            }
+        }
+        const auto envelope_at = [&](double u) {
+            double y = 0.0;
+            for (std::size_t i = 0; i < lines; ++i) y = Kernel::max(y, Kernel::implied(a[i], s[i], h[i], u));
+            return y;
+        };
+        double area = 0.0;
+        double moment = 0.0;
+        double u0 = 0.0;
+        double y0 = envelope_at(0.0);
+        for (std::size_t k = 0; k <= count; ++k) {
+            const double u1 = k < count ? at[k] : span.width;
+            const double y1 = envelope_at(u1);
+            Kernel::add_piece(u0, y0, u1, y1, area, moment);
+            u0 = u1;
+            y0 = y1;
+        }
+        Kernel::add_interval(span, area, moment, twice_area, six_moment);
+    }
+    u = Kernel::centroid_of(twice_area, six_moment);
     return true;
 }
 

@@ -70,83 +70,93 @@ struct ClipEnvelopeKernel {
         }(std::make_index_sequence<kPairs.size()>{});
     }
 
-    // Twice the area and six times the first moment (about the range's minimum) of the
-    // envelope over one interval of T lines, added to the sums.
+    // The primitives both sides share, so that each value is computed by the same operations.
+    // Where line (a, s, inv_s) meets a level (NaN for a line or level whose term has no
+    // degree: such a line is the floor 0 and bends nothing, and neither side keeps it).
+    static V candidate(V level, V a, V inv_s) { return Ops::mul(Ops::sub(level, a), inv_s); }
+    // A line implied at degree h, at u.
+    static V implied(V a, V s, V h, V u) { return min(Ops::add(a, Ops::mul(s, u)), h); }
+    // Twice the area and six times the first moment (about the interval's start) of the
+    // piece from (u0, y0) to (u1, y1), added to the interval's sums.
+    static void add_piece(V u0, V y0, V u1, V y1, V& area, V& moment) {
+        const V du = Ops::sub(u1, u0);
+        const V sum = Ops::add(y0, y1);
+        area = Ops::add(area, Ops::mul(du, sum));
+        // u0 (2 y0 + y1) + u1 (y0 + 2 y1), as (u0 + u1)(y0 + y1) + u0 y0 + u1 y1
+        moment = Ops::add(moment, Ops::mul(du, Ops::add(Ops::mul(Ops::add(u0, u1), sum),
+                                                        Ops::add(Ops::mul(u0, y0), Ops::mul(u1, y1)))));
+    }
+    // An interval's sums into the set's (the moment taken about the range's minimum).
+    static void add_interval(const Interval& span, V area, V moment, V& twice_area, V& six_moment) {
+        twice_area = Ops::add(twice_area, area);
+        six_moment = Ops::add(six_moment, Ops::add(moment, Ops::mul(Ops::set(span.three_x0), area)));
+    }
+    // The centroid from the range's minimum, NaN without area.
+    static V centroid_of(V twice_area, V six_moment) {
+        return Ops::select(Ops::lt(Ops::set(0.0), twice_area),
+                           Ops::div(six_moment, Ops::mul(Ops::set(3.0), twice_area)),
+                           Ops::set(std::numeric_limits<double>::quiet_NaN()));
+    }
+
+    // The fixed sequence (the vector side): one interval of T lines, every candidate computed
+    // and sorted, those outside the interval or of a line or level without degree at its
+    // start (pieces of width zero, which add exactly +0: the sums are those of the valid
+    // candidates alone, as the scalar side computes them).
     template <std::size_t T>
     static void interval(const Interval& span, const Line* lines, const V* degrees, V& twice_area, V& six_moment) {
         const V zero = Ops::set(0.0);
+        const V nan = Ops::set(std::numeric_limits<double>::quiet_NaN());
         const V width = Ops::set(span.width);
-        std::array<V, T> a, s, h;
+        std::array<V, T> a, s, h, level, inv_s;
         for (std::size_t i = 0; i < T; ++i) {
             a[i] = Ops::set(lines[i].a);
             s[i] = Ops::set(lines[i].s);
             const V degree = degrees[lines[i].term];
-            h[i] = Ops::select(Ops::lt(zero, degree), degree, zero);  // <= 0 and NaN: nothing
+            const auto alive = Ops::lt(zero, degree);  // <= 0 and NaN: nothing
+            h[i] = Ops::select(alive, degree, zero);
+            level[i] = Ops::select(alive, degree, nan);
+            inv_s[i] = Ops::select(alive, Ops::set(lines[i].inv_s), nan);
         }
         std::array<V, T * T> at;
         for (std::size_t i = 0; i < T; ++i) {
-            const V inv_s = Ops::set(lines[i].inv_s);
             for (std::size_t j = 0; j < T; ++j) {
-                const V u = Ops::mul(Ops::sub(h[j], a[i]), inv_s);
+                const V u = candidate(level[j], a[i], inv_s[i]);
                 at[i * T + j] = Ops::select(Ops::both(Ops::lt(zero, u), Ops::lt(u, width)), u, zero);
             }
         }
         sort(at);
         const auto envelope = [&](V u) {
             V y = zero;  // the aggregation starts at 0
-            for (std::size_t i = 0; i < T; ++i) y = max(y, min(Ops::add(a[i], Ops::mul(s[i], u)), h[i]));
+            for (std::size_t i = 0; i < T; ++i) y = max(y, implied(a[i], s[i], h[i], u));
             return y;
         };
         V area = zero;
         V moment = zero;
         V u0 = zero;
         V y0 = envelope(zero);
-        const auto piece = [&](V u1) {
+        for (std::size_t k = 0; k <= T * T; ++k) {
+            const V u1 = k < T * T ? at[k] : width;
             const V y1 = envelope(u1);
-            const V du = Ops::sub(u1, u0);
-            const V sum = Ops::add(y0, y1);
-            area = Ops::add(area, Ops::mul(du, sum));
-            // u0 (2 y0 + y1) + u1 (y0 + 2 y1), as (u0 + u1)(y0 + y1) + u0 y0 + u1 y1
-            moment = Ops::add(moment, Ops::mul(du, Ops::add(Ops::mul(Ops::add(u0, u1), sum),
-                                                            Ops::add(Ops::mul(u0, y0), Ops::mul(u1, y1)))));
+            add_piece(u0, y0, u1, y1, area, moment);
             u0 = u1;
             y0 = y1;
-        };
-        for (std::size_t k = 0; k < T * T; ++k) piece(at[k]);
-        piece(width);
-        twice_area = Ops::add(twice_area, area);
-        six_moment = Ops::add(six_moment, Ops::add(moment, Ops::mul(Ops::set(span.three_x0), area)));
-    }
-
-    // Whether every line of the interval has a degree of 0 (or below, or NaN): the interval
-    // adds exactly +0 to both sums then (every product has a factor +0 and no factor below
-    // 0), so skipping it leaves them bitwise as they are. Only the scalar side asks.
-    static bool idle(const Interval& span, const Line* lines, const V* degrees) {
-        for (std::size_t i = 0; i < span.line_count; ++i) {
-            if (degrees[lines[i].term] > 0.0) return false;
         }
-        return true;
+        add_interval(span, area, moment, twice_area, six_moment);
     }
 
-    // The centroid from the range's minimum (NaN without area); `skip_idle` for the scalar side.
-    template <bool kSkipIdle>
+    // The centroid from the range's minimum (NaN without area), by the fixed sequence.
     static V centroid(const ::fuzzy::detail::ClipEnvelope& envelope, const V* degrees) {
         V twice_area = Ops::set(0.0);
         V six_moment = Ops::set(0.0);
         const Line* lines = envelope.lines.data();
         for (const Interval& span : envelope.intervals) {
             const Line* own = lines + span.line_begin;
-            if constexpr (kSkipIdle) {
-                if (idle(span, own, degrees)) continue;
-            }
             switch (span.line_count) {
                 case 1: interval<1>(span, own, degrees, twice_area, six_moment); break;
                 case 2: interval<2>(span, own, degrees, twice_area, six_moment); break;
                 default: interval<3>(span, own, degrees, twice_area, six_moment); break;
             }
         }
-        return Ops::select(Ops::lt(Ops::set(0.0), twice_area),
-                           Ops::div(six_moment, Ops::mul(Ops::set(3.0), twice_area)),
-                           Ops::set(std::numeric_limits<double>::quiet_NaN()));
+        return centroid_of(twice_area, six_moment);
     }
 };

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "engine/batch_simd.hpp"
+#include "engine/batch_simd_mamdani.hpp"
 #include "engine/plan.hpp"
 #include "fuzzy/engine.hpp"
 #include "fuzzy/error.hpp"
@@ -26,20 +27,28 @@ void Engine::evaluate_batch(std::span<const double> inputs, std::span<double> ou
     // carry state from row to row: one workspace, in row order.
     if (plan_->stateful) threads = 1;
     const std::size_t chunks = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(rows, 1));
-    // A sole Sugeno grid runs several rows per vector (engine/batch_simd.hpp); the rows it
-    // leaves (NaN inputs, the tail shorter than a vector) take evaluate() below.
-    const detail::SimdSugenoGrid* simd = plan_->simd_grid.get();
+    // A sole Sugeno grid (engine/batch_simd.hpp) and a piecewise-linear Mamdani engine
+    // (engine/batch_simd_mamdani.hpp) run several rows per vector; the rows they leave (NaN
+    // inputs, the tail shorter than a vector, ...) take evaluate() below.
+    const detail::SimdSugenoGrid* simd_grid = plan_->simd_grid.get();
+    const detail::SimdMamdani* simd_mamdani = plan_->simd_mamdani.get();
     const auto run = [&](std::size_t chunk) {
         Workspace workspace = make_workspace();
         const std::size_t begin = rows * chunk / chunks;
         const std::size_t end = rows * (chunk + 1) / chunks;
         std::size_t r = begin;
-        if (simd) {
-            std::vector<std::uint8_t> nan_rows(end - begin, 0);
-            const detail::SimdRowsDone done = detail::simd_sugeno_grid_rows(
-                *simd, inputs.data() + begin * input_width, outputs.data() + begin, end - begin, nan_rows.data());
+        if (simd_grid != nullptr || simd_mamdani != nullptr) {
+            std::vector<std::uint8_t> flagged_rows(end - begin, 0);
+            const double* first_input = inputs.data() + begin * input_width;
+            double* first_output = outputs.data() + begin * output_width;
+            const detail::SimdRowsDone done =
+                simd_grid != nullptr
+                    ? detail::simd_sugeno_grid_rows(*simd_grid, first_input, first_output, end - begin,
+                                                    flagged_rows.data())
+                    : detail::simd_mamdani_rows(*simd_mamdani, first_input, first_output, end - begin,
+                                                flagged_rows.data());
             for (std::size_t k = 0; done.flagged > 0 && k < done.rows; ++k) {
-                if (nan_rows[k] != 0) {
+                if (flagged_rows[k] != 0) {
                     evaluate(inputs.subspan((begin + k) * input_width, input_width),
                              outputs.subspan((begin + k) * output_width, output_width), workspace);
                 }
@@ -59,6 +68,12 @@ void Engine::evaluate_batch(std::span<const double> inputs, std::span<double> ou
     workers.reserve(chunks - 1);
     for (std::size_t chunk = 1; chunk < chunks; ++chunk) workers.emplace_back(run, chunk);
     run(0);
+}
+
+std::string Engine::batch_path() const {
+    if (plan_->simd_grid) return "vector, Sugeno grid";
+    if (plan_->simd_mamdani) return "vector, piecewise-linear Mamdani";
+    return "row by row";
 }
 
 }  // namespace fuzzy

@@ -11,6 +11,7 @@
 #include "fuzzy/term/constant.hpp"
 #include "fuzzy/term/function.hpp"
 #include "engine/batch_simd.hpp"
+#include "engine/batch_simd_mamdani.hpp"
 #include "fuzzylite_semantics.hpp"
 
 namespace fuzzy {
@@ -452,6 +453,7 @@ Plan compile_plan(const EngineDefinition& definition, const std::vector<RuleBloc
     }
     plan.exact_shape_begin.push_back(to_u32(plan.exact_corners.size()));
     plan.simd_grid = detail::make_simd_sugeno_grid(plan);
+    if (!plan.simd_grid) plan.simd_mamdani = detail::make_simd_mamdani(plan);
     return plan;
 }
 

@@ -17,6 +17,7 @@ namespace fuzzy {
 
 namespace detail {
 struct SimdSugenoGrid;  // engine/batch_simd.hpp
+struct SimdMamdani;     // engine/batch_simd_mamdani.hpp
 }
 
 /// The compiled form of an engine: flat arrays indexed by position, so that evaluation does no
@@ -190,6 +191,8 @@ struct Engine::Plan {
     /// The tables of evaluate_batch()'s vector path when the plan has one (a sole Sugeno
     /// grid), built once here rather than per call (a cube per cell is some 27 KB to fill).
     std::shared_ptr<const detail::SimdSugenoGrid> simd_grid;
+    /// The same for a piecewise-linear Mamdani engine whose outputs take the clipped envelope.
+    std::shared_ptr<const detail::SimdMamdani> simd_mamdani;
 };
 
 /// Grids have at most this many variables (their odometer state lives on the stack); blocks
