@@ -53,6 +53,16 @@ HWY_INLINE hn::Vec<DT> lookup(DT dt, const T* HWY_RESTRICT table, [[maybe_unused
 // One vector of rows of `width` values (row-major) as columns: deinterleaving loads for up
 // to four inputs, gathers beyond; and which lanes have a NaN input.
 constexpr std::size_t kMaxLoadedColumns = 4;
+HWY_INLINE void load_columns(const double* HWY_RESTRICT block, std::size_t width, V* columns) {
+    const D d;
+    switch (width) {
+        case 1: columns[0] = hn::LoadU(d, block); break;
+        case 2: hn::LoadInterleaved2(d, block, columns[0], columns[1]); break;
+        case 3: hn::LoadInterleaved3(d, block, columns[0], columns[1], columns[2]); break;
+        case 4: hn::LoadInterleaved4(d, block, columns[0], columns[1], columns[2], columns[3]); break;
+        default: break;
+    }
+}
 struct RowBlock {
     const double* HWY_RESTRICT block;
     std::size_t width;
@@ -63,14 +73,11 @@ struct RowBlock {
     HWY_INLINE RowBlock(const double* HWY_RESTRICT rows, std::size_t row_width) : block(rows), width(row_width) {
         const D d;
         const DI di;
-        switch (width) {
-            case 1: loaded[0] = hn::LoadU(d, block); break;
-            case 2: hn::LoadInterleaved2(d, block, loaded[0], loaded[1]); break;
-            case 3: hn::LoadInterleaved3(d, block, loaded[0], loaded[1], loaded[2]); break;
-            case 4: hn::LoadInterleaved4(d, block, loaded[0], loaded[1], loaded[2], loaded[3]); break;
-            default: loaded.fill(hn::Zero(d)); break;  // gathered by column()
-        }
-        row_offsets = hn::Mul(hn::Iota(di, 0), hn::Set(di, static_cast<std::int64_t>(width)));
+        loaded.fill(hn::Zero(d));  // the columns beyond the row's width, or all (gathered by column())
+        load_columns(block, width, loaded.data());
+        // Only a row wider than the loads is gathered (a 64-bit multiply, kept off the common path).
+        row_offsets = width > kMaxLoadedColumns ? hn::Mul(hn::Iota(di, 0), hn::Set(di, static_cast<std::int64_t>(width)))
+                                                : hn::Zero(di);
         nan_lanes = hn::IsNaN(column(0));
         for (std::size_t i = 1; i < width; ++i) nan_lanes = hn::Or(nan_lanes, hn::IsNaN(column(i)));
     }
@@ -124,10 +131,10 @@ HWY_INLINE Fuzzified fuzzify(const SimdPairedInputs& tables, const SimdPairedInp
 
 // Flags the rows of one vector whose lane is set in `lanes`, for the caller to evaluate;
 // returns how many.
+// The rare case out of line, so that the hot loops keep their registers.
 template <class Mask>
-HWY_INLINE std::size_t flag_rows(Mask lanes, std::uint8_t* flags) {
+HWY_NOINLINE std::size_t flag_set_lanes(Mask lanes, std::uint8_t* flags) {
     const D d;
-    if (hn::AllFalse(d, lanes)) [[likely]] return 0;
     std::uint8_t bits[HWY_MAX_BYTES / sizeof(double) / 8 + 8] = {};
     hn::StoreMaskBits(d, lanes, bits);
     std::size_t flagged = 0;
@@ -137,6 +144,11 @@ HWY_INLINE std::size_t flag_rows(Mask lanes, std::uint8_t* flags) {
         flagged += set ? 1 : 0;
     }
     return flagged;
+}
+template <class Mask>
+HWY_INLINE std::size_t flag_rows(Mask lanes, std::uint8_t* flags) {
+    if (hn::AllFalse(D(), lanes)) [[likely]] return 0;
+    return flag_set_lanes(lanes, flags);
 }
 
 }  // namespace fuzzy::detail::HWY_NAMESPACE
