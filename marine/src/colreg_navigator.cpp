@@ -1,101 +1,28 @@
 #include "marine/colreg_navigator.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
 
 #include "fuzzy/error.hpp"
 #include "marine/angles.hpp"
+#include "own_path.hpp"
 
 namespace marine {
 
 namespace {
 
-// Closest distance of p + w t over t in [0, duration].
-double closest_on_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& w,
-                          double duration) noexcept {
-    const double w2 = w.squaredNorm();
-    double t = w2 > 1e-18 ? -p.dot(w) / w2 : 0.0;
-    t = std::clamp(t, 0.0, std::max(0.0, duration));
-    return (p + t * w).norm();
+using detail::OwnPath;
+using detail::rotate;
+using detail::unit;
+
+// The arc model from the present heading to `heading_rad`.
+OwnPath arc_path(const OwnShipState& own, double speed, double heading_rad,
+                 double turn_rate_deg_per_min, double horizon_min) noexcept {
+    return OwnPath(speed, unit(own.heading_rad), angle_diff_rad(heading_rad, own.heading_rad),
+                   unit(heading_rad), turn_rate_deg_per_min, horizon_min);
 }
-
-// The own ship's predicted path for one candidate heading: from its present heading it turns
-// to the candidate at a constant rate along a circular arc (speed kept), then holds the
-// candidate. The arc matters: a large turn towards a near target first closes on it, which a
-// prediction that kept the old velocity through the turn (or jumped to the new one) does not
-// see. The arc is flown as chords of at most kArcChordDeg; each chord's closest approach is
-// exact for a target's straight motion. Built once per candidate and shared by the targets.
-constexpr double kArcChordDeg = 20.0;
-constexpr int kMaxChords = 9;  // a turn is at most 180 deg
-
-// sin and cos of |x| <= kArcChordDeg (Taylor to x^9: error below 1e-9), without a libm
-// call: the candidate scan builds one path per candidate and outer step.
-Eigen::Vector2d small_angle_cos_sin(double x) noexcept {
-    const double x2 = x * x;
-    const double c = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
-    const double s = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0))));
-    return {c, s};
-}
-
-Eigen::Vector2d rotate(const Eigen::Vector2d& v, const Eigen::Vector2d& cos_sin) noexcept {
-    return {cos_sin.x() * v.x() - cos_sin.y() * v.y(), cos_sin.y() * v.x() + cos_sin.x() * v.y()};
-}
-
-Eigen::Vector2d unit(double heading_rad) noexcept {
-    return {std::cos(heading_rad), std::sin(heading_rad)};
-}
-
-class OwnPath {
-public:
-    // From the present heading (unit vector `own_dir`) by `turn_rad` (in [-pi, pi]) to the
-    // heading with unit vector `final_dir`.
-    OwnPath(double speed, const Eigen::Vector2d& own_dir, double turn_rad,
-            const Eigen::Vector2d& final_dir, double turn_rate_deg_per_min,
-            double horizon_min) noexcept
-        : final_(speed * final_dir) {
-        const double turn_deg = std::abs(rad_to_deg(turn_rad));
-        const double lag = std::min(horizon_min, turn_deg / turn_rate_deg_per_min);
-        rest_min_ = horizon_min - lag;
-        if (!(lag > 0.0)) return;
-        chords_ = std::clamp(static_cast<int>(std::ceil(turn_deg / kArcChordDeg)), 1, kMaxChords);
-        dt_min_ = lag / chords_;
-        const double step = (turn_rad < 0.0 ? -1.0 : 1.0) * deg_to_rad(turn_rate_deg_per_min) * dt_min_;
-        const Eigen::Vector2d cs = small_angle_cos_sin(step);
-        // The first chord's mean velocity: the arc from heading h to h + step, over dt; each
-        // next chord is it rotated by one more step.
-        Eigen::Vector2d v = rotate(Eigen::Vector2d(cs.y(), 1.0 - cs.x()), own_dir) * (speed / step);
-        for (int k = 0; k < chords_; ++k) {
-            chord_[static_cast<std::size_t>(k)] = v;
-            v = rotate(v, cs);
-        }
-    }
-
-    // From the present heading to `heading_rad`.
-    OwnPath(const OwnShipState& own, double speed, double heading_rad,
-            double turn_rate_deg_per_min, double horizon_min) noexcept
-        : OwnPath(speed, unit(own.heading_rad), angle_diff_rad(heading_rad, own.heading_rad),
-                  unit(heading_rad), turn_rate_deg_per_min, horizon_min) {}
-
-    // Closest distance to a target at relative position `p` (nm) sailing `vt` (nm/min).
-    [[nodiscard]] double pass_nm(Eigen::Vector2d p, const Eigen::Vector2d& vt) const noexcept {
-        double closest = std::numeric_limits<double>::infinity();
-        for (int k = 0; k < chords_; ++k) {
-            const Eigen::Vector2d w = vt - chord_[static_cast<std::size_t>(k)];
-            closest = std::min(closest, closest_on_segment(p, w, dt_min_));
-            p += dt_min_ * w;
-        }
-        return std::min(closest, closest_on_segment(p, vt - final_, rest_min_));
-    }
-
-private:
-    std::array<Eigen::Vector2d, kMaxChords> chord_{};
-    Eigen::Vector2d final_;
-    int chords_ = 0;
-    double dt_min_ = 0.0, rest_min_ = 0.0;
-};
 
 constexpr double kScoreTolerance = 0.05;
 // An alteration keeps its side while it scores within this of the best (one alteration, held).
@@ -113,8 +40,11 @@ bool ColregNavigator::is_colreg_engine(const fuzzy::Engine& engine) noexcept {
 // Settings by value, as declared in the header (plain settings structs); copied once.
 // cppcheck-suppress passedByValue
 ColregNavigator::ColregNavigator(fuzzy::Engine engine, CollisionAvoidanceSettings settings,
-                                 std::size_t target_count, double safety_radius_nm)
-    : engine_(std::move(engine)), settings_(settings), safety_radius_nm_(safety_radius_nm) {
+                                 std::size_t target_count, double safety_radius_nm,
+                                 std::shared_ptr<const CloseQuartersHelm> helm)
+    : engine_(std::move(engine)), settings_(settings), safety_radius_nm_(safety_radius_nm),
+      helm_(helm ? std::move(helm)
+                 : std::make_shared<const CloseQuartersHelm>(ShipParameters{}, settings.close_quarters_helm)) {
     if (settings_.combination == Combination::weighted) {
         throw fuzzy::Error(engine_.source(), "",
                            "combination weighted is defined for the eq. (4) rule bases only; the "
@@ -161,8 +91,13 @@ double ColregNavigator::predicted_pass_nm(const OwnShipState& own, double speed_
                                           double heading_rad, const Kinematics& target,
                                           double turn_rate_deg_per_min,
                                           double horizon_min) noexcept {
-    return OwnPath(own, speed_nm_per_min, heading_rad, turn_rate_deg_per_min, horizon_min)
+    return arc_path(own, speed_nm_per_min, heading_rad, turn_rate_deg_per_min, horizon_min)
         .pass_nm(target.position_nm - own.kinematics.position_nm, target.velocity_nm_per_min);
+}
+
+double ColregNavigator::close_quarters_rudder_rad(double desired_heading_rad, double heading_rad,
+                                                  double yaw_rate_rad_per_min) const noexcept {
+    return helm_->rudder_command_rad(desired_heading_rad, heading_rad, yaw_rate_rad_per_min);
 }
 
 double ColregNavigator::base_heading_rad(double psi_tk_rad) const noexcept {
@@ -202,7 +137,7 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
     // steering it does not engage the target again at once.
     const double clear_nm =
         std::max(settings_.pass_distance_nm, settings_.activation_dcpa_nm) + 0.5;
-    const OwnPath return_path(own, speed, own.return_heading_rad, turn_rate, horizon);
+    const OwnPath return_path = arc_path(own, speed, own.return_heading_rad, turn_rate, horizon);
     const auto return_pass_nm = [&](std::size_t i) {
         return return_path.pass_nm(targets[i].position_nm - own.kinematics.position_nm,
                                    targets[i].velocity_nm_per_min);
@@ -304,6 +239,15 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
         if (t.acting && !t.past) returning = false;
     }
 
+    // Close quarters: a target acted for, not yet past, within `close_quarters_nm`.
+    bool close_quarters = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        const ColregTarget& t = targets_[i];
+        close_quarters = close_quarters || (t.acting && !t.past &&
+                                            t.geometry.range_nm <= settings_.close_quarters_nm);
+    }
+    const double close_quarters_turn_rad = deg_to_rad(settings_.close_quarters_turn_deg);
+
     if (!any_acting) {
         alteration_deg_ = 0.0;
     } else {
@@ -320,11 +264,19 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
         // is shared by all of them.
         const Eigen::Vector2d own_dir = unit(own.heading_rad), reference_dir = unit(reference_rad_);
         const double reference_turn = angle_diff_rad(reference_rad_, own.heading_rad);
+        // A candidate is predicted as the helm will fly it: hard over under the close-quarters
+        // order (in force, or given for it), else the course controller's arc.
         const auto path_for = [&](double a_deg) {
             const double a = deg_to_rad(a_deg);
             double turn = reference_turn + a;  // both in [-pi, pi]: one wrap suffices
             if (turn > pi) turn -= 2.0 * pi;
             if (turn <= -pi) turn += 2.0 * pi;
+            if (!returning && (close_quarters_order_ ||
+                               (close_quarters && std::abs(turn) >= close_quarters_turn_rad))) {
+                OwnPath path;
+                helm_->predict(own.heading_rad, own.yaw_rate_rad_per_min, turn, horizon, path);
+                return path;
+            }
             return OwnPath(speed, own_dir, turn, rotate(reference_dir, unit(a)), turn_rate, horizon);
         };
         const auto figures = [&](double a_deg) {
@@ -456,8 +408,26 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
     if (out.selected >= 0) out.situation = targets_[static_cast<std::size_t>(out.selected)].situation;
     out.target_deg = alteration_deg_;
     const double target_rad = deg_to_rad(alteration_deg_);
-    const double max_step = deg_to_rad(settings_.colreg_offset_rate_deg_per_min) * dt_min;
-    offset_rad_ += std::clamp(target_rad - offset_rad_, -max_step, max_step);
+    // The close-quarters order: given for a large alteration at close quarters, it holds
+    // until the ship has steadied on the ordered heading (the helm then hands back to the
+    // course controller); a return to the track is never one.
+    const double ordered_turn = angle_diff_rad(wrap_rad(reference_rad_ + target_rad), own.heading_rad);
+    if (!any_acting || returning) {
+        close_quarters_order_ = false;
+    } else if (!close_quarters_order_) {
+        close_quarters_order_ = close_quarters && std::abs(ordered_turn) >= close_quarters_turn_rad;
+    } else if (helm_->settled(ordered_turn, own.yaw_rate_rad_per_min)) {
+        close_quarters_order_ = false;
+    }
+    out.close_quarters_helm = close_quarters_order_;
+    if (close_quarters_order_) {
+        // The helm steers to the ordered heading itself: a ramped heading would keep the
+        // rudder off the stop, and the prediction flew it hard over.
+        offset_rad_ = target_rad;
+    } else {
+        const double max_step = deg_to_rad(settings_.colreg_offset_rate_deg_per_min) * dt_min;
+        offset_rad_ += std::clamp(target_rad - offset_rad_, -max_step, max_step);
+    }
     out.offset_rad = offset_rad_;
     // Why the applied offset points to port, for the sweep's account of port alterations: the
     // worst acceptability, among the engaged targets still ahead, of the offset's side seen

@@ -183,6 +183,12 @@ void read_avoidance(const Reader& r, Scenario& s) {
     a.predicted_turn_rate_deg_per_min =
         r.positive("predicted_turn_rate_deg_min", a.predicted_turn_rate_deg_per_min);
     a.prediction_horizon_min = r.positive("prediction_horizon_min", a.prediction_horizon_min);
+    a.close_quarters_nm = r.non_negative("close_quarters_nm", a.close_quarters_nm);
+    a.close_quarters_turn_deg = r.positive("close_quarters_turn_deg", a.close_quarters_turn_deg);
+    CloseQuartersHelmSettings& h = a.close_quarters_helm;
+    h.kp = r.positive("close_quarters_helm_kp", h.kp);
+    h.kd_min = r.non_negative("close_quarters_helm_kd", h.kd_min);
+    h.release_deg = r.positive("close_quarters_release_deg", h.release_deg);
 }
 
 // Appends a leg starting at `start_min` with velocity `v`; the start point is where the

@@ -85,7 +85,12 @@ std::string scenario_json(const Scenario& s) {
                       {"candidate_step_deg", a.candidate_step_deg},
                       {"predicted_turn_rate_deg_min", a.predicted_turn_rate_deg_per_min},
                       {"prediction_horizon_min", a.prediction_horizon_min},
-                      {"colreg_offset_rate_deg_min", a.colreg_offset_rate_deg_per_min}};
+                      {"colreg_offset_rate_deg_min", a.colreg_offset_rate_deg_per_min},
+                      {"close_quarters_nm", a.close_quarters_nm},
+                      {"close_quarters_turn_deg", a.close_quarters_turn_deg},
+                      {"close_quarters_helm_kp", a.close_quarters_helm.kp},
+                      {"close_quarters_helm_kd", a.close_quarters_helm.kd_min},
+                      {"close_quarters_release_deg", a.close_quarters_helm.release_deg}};
     // Unset means each navigator's own default; written only when the scenario chose one.
     if (a.combination) j["avoidance"]["combination"] = std::string(to_string(*a.combination));
     j["watchdog"] = {{"window_min", s.watchdog.window_min},

@@ -26,6 +26,11 @@ SimulationResult simulate(const Scenario& scenario) {
 }
 
 SimulationResult simulate(const Scenario& sc, const RuleEngines& engines) {
+    return simulate(sc, engines, nullptr);
+}
+
+SimulationResult simulate(const Scenario& sc, const RuleEngines& engines,
+                          const std::shared_ptr<const CloseQuartersHelm>& helm) {
     SimulationResult result;
     result.scenario = sc;
     Summary& sum = result.summary;
@@ -40,8 +45,12 @@ SimulationResult simulate(const Scenario& sc, const RuleEngines& engines) {
     std::optional<CollisionAvoider> avoider;
     std::optional<ColregNavigator> colreg;
     if (avoid && ColregNavigator::is_colreg_engine(*engines.collision_avoidance)) {
+        const bool fits = helm && helm->ship() == sc.ship &&
+                          helm->settings() == sc.avoidance.close_quarters_helm;
         colreg.emplace(*engines.collision_avoidance, sc.avoidance, sc.obstacles.size(),
-                       sc.safety_radius_nm);
+                       sc.safety_radius_nm,
+                       fits ? helm
+                            : std::make_shared<const CloseQuartersHelm>(sc.ship, sc.avoidance.close_quarters_helm));
     } else if (avoid) {
         avoider.emplace(*engines.collision_avoidance, sc.avoidance, sc.obstacles.size());
     }
@@ -129,6 +138,7 @@ SimulationResult simulate(const Scenario& sc, const RuleEngines& engines) {
         s.situation = av.situation;
         s.returning = av.returning;
         s.port_reason = av.port_reason;
+        s.close_quarters_helm = av.close_quarters_helm;
         s.leg = route.leg();
         result.samples.push_back(s);
     };
@@ -161,7 +171,7 @@ SimulationResult simulate(const Scenario& sc, const RuleEngines& engines) {
                                      obstacles, dt_outer);
             } else if (colreg) {
                 const OwnShipState own{{pos, model.velocity_nm_per_min(ship)},
-                                       ship.heading_rad, psi_tk};
+                                       ship.heading_rad, ship.yaw_rate_rad_per_min, psi_tk};
                 av = colreg->update(own, obstacles, dt_outer);
                 for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
                     if (colreg->targets()[i].past && !sum.obstacles[i].past_min) sum.obstacles[i].past_min = t;
@@ -192,7 +202,9 @@ SimulationResult simulate(const Scenario& sc, const RuleEngines& engines) {
         }
 
         const double command =
-            controller.rudder_command_rad(psi_d, ship.heading_rad, ship.yaw_rate_rad_per_min, dt);
+            colreg && av.close_quarters_helm
+                ? colreg->close_quarters_rudder_rad(psi_d, ship.heading_rad, ship.yaw_rate_rad_per_min)
+                : controller.rudder_command_rad(psi_d, ship.heading_rad, ship.yaw_rate_rad_per_min, dt);
         const double old_heading = ship.heading_rad;
         model.step(ship, command, dt);
         if (!std::isfinite(ship.x_nm) || !std::isfinite(ship.y_nm) ||

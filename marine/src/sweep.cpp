@@ -8,6 +8,7 @@
 #include <exception>
 #include <iomanip>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -190,13 +191,16 @@ SweepResult run_sweep(const SweepOptions& options, const RuleEngines& engines) {
     std::vector<double> navigator_s(options.scenarios, 0.0), oracle_s(options.scenarios, 0.0);
     std::exception_ptr error;
     std::mutex error_mutex;
+    // Every encounter has the same own ship: its close-quarters turns are flown once.
+    const Scenario first = sweep_scenario(options, options.first);
+    const auto helm = std::make_shared<const CloseQuartersHelm>(first.ship, first.avoidance.close_quarters_helm);
     // Each worker takes the next unclaimed index, so the rows land in scenario order whatever
     // the interleaving; the engines are immutable and shared.
     auto work = [&] {
         try {
             for (std::size_t i = next++; i < options.scenarios && !failed; i = next++) {
                 const double t0 = thread_cpu_seconds();
-                const SimulationResult r = simulate(sweep_scenario(options, options.first + i), engines);
+                const SimulationResult r = simulate(sweep_scenario(options, options.first + i), engines, helm);
                 result.rows[i] = sweep_row(options.first + i, r);
                 const double t1 = thread_cpu_seconds();
                 navigator_s[i] = t1 - t0;

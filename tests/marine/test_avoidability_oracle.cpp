@@ -308,6 +308,9 @@ TEST_CASE("a written scenario keeps every setting, not only the defaults", "[mar
     a.predicted_turn_rate_deg_per_min = 15.0;
     a.prediction_horizon_min = 25.0;
     a.colreg_offset_rate_deg_per_min = 50.0;
+    a.close_quarters_nm = 1.5;
+    a.close_quarters_turn_deg = 70.0;
+    a.close_quarters_helm = {0.9, 0.4, 3.0};
     sc.avoidance_enabled = false;
     sc.watchdog.window_min = 20.0;
     sc.watchdog.turn_deg = 300.0;
@@ -344,6 +347,9 @@ TEST_CASE("a written scenario keeps every setting, not only the defaults", "[mar
     CHECK(c.predicted_turn_rate_deg_per_min == 15.0);
     CHECK(c.prediction_horizon_min == 25.0);
     CHECK(c.colreg_offset_rate_deg_per_min == 50.0);
+    CHECK(c.close_quarters_nm == 1.5);
+    CHECK(c.close_quarters_turn_deg == 70.0);
+    CHECK(c.close_quarters_helm == CloseQuartersHelmSettings{0.9, 0.4, 3.0});
     CHECK_FALSE(b.avoidance_enabled);
     CHECK(b.watchdog.window_min == 20.0);
     CHECK(b.watchdog.turn_deg == 300.0);

@@ -329,6 +329,37 @@ TEST_CASE("the Imazu suite: 22 cases with 1-3 targets, the nominal situations of
         CHECK(r.clear_of_safety_radius);
     }
     for (std::size_t i = 0; i < 4; ++i) CHECK(report.rows[i].targets[0].verdict == "ok");
+    // Every judged target ok, and in particular the give-way targets of 6, 12 and 14,
+    // which met the starboard side only once the close-quarters helm order and its
+    // prediction came in (docs/marine.md, "Imazu 6, 12, 14"): a first alteration of 100 deg
+    // or more to starboard, where before it was 40 deg to port.
+    std::size_t judged = 0, ok = 0;
+    for (const BenchRow& r : report.rows) {
+        for (const TargetVerdict& t : r.targets) {
+            INFO(r.scenario << " " << t.name << ": " << t.verdict);
+            if (t.verdict[0] == '-') continue;
+            ++judged;
+            ok += t.verdict == "ok" ? 1 : 0;
+            CHECK(t.verdict == "ok");
+        }
+    }
+    // 44 with a verdict of their own; the bench summary counts 47, adding 3 stand-on targets
+    // "- (altered early, acting for another target)".
+    CHECK(judged == 44);
+    CHECK(ok == judged);
+    std::size_t give_way = 0;
+    for (std::size_t i : {5U, 11U, 13U}) {
+        for (const TargetVerdict& t : report.rows[i].targets) {
+            if (t.situation != Situation::crossing_give_way) continue;
+            INFO(report.rows[i].scenario << " " << t.name);
+            ++give_way;
+            CHECK(t.verdict == "ok");
+            CHECK_FALSE(t.port_turn);
+            REQUIRE(t.first_alteration_deg);
+            if (t.engaged_min == 0.0) CHECK(*t.first_alteration_deg <= -100.0);
+        }
+    }
+    CHECK(give_way == 2 + 3 + 3);
 
     const fs::path dir = fs::path(MARINE_TEST_TMP_DIR) / "bench_imazu";
     fs::remove_all(dir);

@@ -120,13 +120,15 @@ TEST_CASE("the hard-helm Imazu variant: same encounters, 22 of 22 clear and ever
             CHECK(t.verdict == (t.verdict[0] == '-' ? t.verdict : std::string("ok")));
         }
     }
-    // 42 with a verdict of their own; the bench summary counts 45, adding 3 stand-on targets
-    // "- (altered early, acting for another target)".
-    CHECK(judged == 42);
-    // The standard suite's failures are the three cases the oracle section describes.
+    // 41 with a verdict of their own; the bench summary counts 44, adding 3 stand-on targets
+    // "- (altered early, acting for another target)". (42 before the navigator's
+    // close-quarters order: case 14's T3 no longer becomes a risk.)
+    CHECK(judged == 41);
+    // The standard suite (the P helm, with the navigator's close-quarters helm order) now
+    // takes starboard in the three cases too; before that order it took 40 deg to port.
     for (std::size_t i : {5u, 11u, 13u}) {
         for (const TargetVerdict& t : standard.rows[i].targets) {
-            if (t.situation == Situation::crossing_give_way) CHECK(t.verdict == "first alteration to port");
+            if (t.situation == Situation::crossing_give_way) CHECK(t.verdict == "ok");
         }
     }
 }

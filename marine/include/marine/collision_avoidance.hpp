@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fuzzy/engine.hpp"
+#include "marine/close_quarters_helm.hpp"
 #include "marine/collision_geometry.hpp"
 #include "marine/encounter.hpp"
 
@@ -74,6 +75,18 @@ struct CollisionAvoidanceSettings {
     /// bases keep `offset_rate_deg_per_min`); a Rule 8 alteration is made at once, the ramp
     /// only keeps the heading command continuous.
     double colreg_offset_rate_deg_per_min = 60.0;
+    /// Close quarters: a target acted for and not yet past is within this range (nm). 2 nm
+    /// is where the rule base's `range` becomes `near`, and about 4 min from a same-speed
+    /// crossing target: too close for the course controller's slow turn (about 20 deg/min
+    /// with Kp = 0.08) to make a large alteration in time.
+    double close_quarters_nm = 2.0;
+    /// At close quarters, an alteration that needs a heading change of at least this (deg)
+    /// is ordered with the helm hard over (`CloseQuartersHelm`) and predicted so. Smaller
+    /// ones are left to the course controller: a watch officer orders "hard over" for a
+    /// large alteration in a hurry, not for every correction.
+    double close_quarters_turn_deg = 60.0;
+    /// The close-quarters helm's loop and when it hands back to the course controller.
+    CloseQuartersHelmSettings close_quarters_helm;
 };
 
 /// Why the applied avoidance offset points to port (the COLREG navigator's own account, per
@@ -111,6 +124,9 @@ struct AvoidanceOutput {
     bool returning = false;
     /// COLREG navigator: why the offset points to port (none otherwise, and with the eq. (4) bases).
     PortReason port_reason = PortReason::none;
+    /// COLREG navigator: the close-quarters helm order is in force; the inner steps then take
+    /// the rudder from `ColregNavigator::close_quarters_rudder_rad`, not the course controller.
+    bool close_quarters_helm = false;
 };
 
 /// Psi_ca from the 210-rule base (eq. 4-5) with a gate, hysteresis and a rate limit.

@@ -2,10 +2,12 @@
 
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "fuzzy/engine.hpp"
+#include "marine/close_quarters_helm.hpp"
 #include "marine/collision_avoidance.hpp"
 #include "marine/encounter.hpp"
 
@@ -40,6 +42,7 @@ struct ColregTarget {
 struct OwnShipState {
     Kinematics kinematics;             ///< position and velocity over ground
     double heading_rad = 0.0;          ///< present heading
+    double yaw_rate_rad_per_min = 0.0; ///< present rate of turn (positive to port)
     double return_heading_rad = 0.0;   ///< the track-keeping heading it would steer without targets
 };
 
@@ -53,7 +56,10 @@ struct OwnShipState {
 /// (every `candidate_step_deg` up to +-`max_alteration_deg`) are scored with the fuzzy conjunction (minimum) of
 /// - safe(a) = 1 - max over all targets in range of the danger of the predicted closest pass
 ///   (1 at or inside the safety radius, 0 at `pass_distance_nm` or beyond), the own ship first
-///   turning along a circular arc at `predicted_turn_rate_deg_per_min`, then holding a;
+///   turning along a circular arc at `predicted_turn_rate_deg_per_min`, then holding a; at
+///   close quarters (a target acted for within `close_quarters_nm`), a turn of at least
+///   `close_quarters_turn_deg` is predicted as the close-quarters helm flies it
+///   (`CloseQuartersHelm`: the ship model, rudder hard over), and is then flown so;
 /// - acceptable(a) = min over engaged targets not yet past of the rule base's acceptability
 ///   of a's side, seen from the heading the ship had when the target engaged (its origin)
 ///   (the `all_targets` combination; `most_threatening` counts only the most urgent target);
@@ -69,8 +75,11 @@ class ColregNavigator {
 public:
     /// Uses `engine` (inputs situation, tcpa, range, dcpa; outputs act, alteration, starboard, port).
     /// Throws `fuzzy::Error` if the engine lacks one of them.
+    /// `helm` is the close-quarters helm of the own ship (its prediction flies the ship's
+    /// model); empty: one for the default ship and `settings.close_quarters_helm`.
     ColregNavigator(fuzzy::Engine engine, CollisionAvoidanceSettings settings,
-                    std::size_t target_count, double safety_radius_nm);
+                    std::size_t target_count, double safety_radius_nm,
+                    std::shared_ptr<const CloseQuartersHelm> helm = {});
 
     /// The rule base's `act` output at or above this means "alter course now" (and, for a
     /// stand-on target, marks the action point that `mvff bench` judges by).
@@ -90,6 +99,14 @@ public:
     /// The heading to steer before the avoidance offset: the track-keeping heading
     /// `psi_tk_rad` blended towards the reference course by the engagement weight.
     [[nodiscard]] double base_heading_rad(double psi_tk_rad) const noexcept;
+
+    /// The close-quarters helm's rudder command (rad, positive to port), for the inner steps
+    /// while the last update's `AvoidanceOutput::close_quarters_helm` is set.
+    [[nodiscard]] double close_quarters_rudder_rad(double desired_heading_rad, double heading_rad,
+                                                   double yaw_rate_rad_per_min) const noexcept;
+
+    /// The close-quarters helm (its prediction flies the own ship's model).
+    [[nodiscard]] const CloseQuartersHelm& close_quarters_helm() const noexcept { return *helm_; }
 
     /// The targets after the last update.
     [[nodiscard]] const std::vector<ColregTarget>& targets() const noexcept { return targets_; }
@@ -130,6 +147,8 @@ private:
     double alteration_deg_ = 0.0;
     double reference_rad_ = 0.0;
     double release_side_ = 0.0;  ///< side of the alteration at the last release (-1 starboard)
+    std::shared_ptr<const CloseQuartersHelm> helm_;
+    bool close_quarters_order_ = false;  ///< the close-quarters helm order is in force
     bool was_engaged_ = false;
     double offset_rad_ = 0.0;
     double engagement_ = 0.0;

@@ -27,6 +27,8 @@ struct ShipParameters {
     [[nodiscard]] double steady_speed_nm_per_min() const noexcept {
         return s_nm_per_min2 / f_per_min;
     }
+
+    bool operator==(const ShipParameters&) const = default;
 };
 
 /// The integrated state of the ship. Sway is algebraic (see `ShipParameters`), so it is not

@@ -1,12 +1,14 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "fuzzy/engine.hpp"
+#include "marine/close_quarters_helm.hpp"
 #include "marine/scenario.hpp"
 #include "marine/ship_model.hpp"
 #include "marine/track_keeping.hpp"
@@ -30,6 +32,7 @@ struct Sample {
     Situation situation = Situation::no_risk;
     bool returning = false;
     PortReason port_reason = PortReason::none;  ///< COLREG navigator: why the offset is to port
+    bool close_quarters_helm = false;  ///< COLREG navigator: the close-quarters helm order steers
     std::size_t leg = 0;          ///< index of the current leg's start waypoint
 };
 
@@ -101,6 +104,11 @@ struct RuleEngines {
 /// Never throws for a scenario that `parse_scenario` accepted, except `fuzzy::Error` when an
 /// engine lacks a variable the navigator needs.
 [[nodiscard]] SimulationResult simulate(const Scenario& scenario, const RuleEngines& engines);
+
+/// The same, with the close-quarters helm of the COLREG navigator built once for many runs
+/// (a sweep): used if it is for the scenario's ship and settings, else one is built.
+[[nodiscard]] SimulationResult simulate(const Scenario& scenario, const RuleEngines& engines,
+                                        const std::shared_ptr<const CloseQuartersHelm>& helm);
 
 /// Loads the scenario's engines and runs it.
 [[nodiscard]] SimulationResult simulate(const Scenario& scenario);
