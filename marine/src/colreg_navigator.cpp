@@ -412,12 +412,11 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
     // until the ship has steadied on the ordered heading (the helm then hands back to the
     // course controller); a return to the track is never one.
     const double ordered_turn = angle_diff_rad(wrap_rad(reference_rad_ + target_rad), own.heading_rad);
-    if (!any_acting || returning) {
+    if (!any_acting || returning ||
+        (close_quarters_order_ && helm_->settled(ordered_turn, own.yaw_rate_rad_per_min))) {
         close_quarters_order_ = false;
     } else if (!close_quarters_order_) {
         close_quarters_order_ = close_quarters && std::abs(ordered_turn) >= close_quarters_turn_rad;
-    } else if (helm_->settled(ordered_turn, own.yaw_rate_rad_per_min)) {
-        close_quarters_order_ = false;
     }
     out.close_quarters_helm = close_quarters_order_;
     if (close_quarters_order_) {
