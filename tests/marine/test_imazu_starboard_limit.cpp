@@ -1,7 +1,7 @@
 // Imazu cases 6, 12 and 14 (a same-speed give-way target 1.04 nm abeam to starboard at the
 // start, and one on the starboard bow): what alteration to starboard could pass every target
 // at the 0.5 nm safety radius (docs/marine.md, "Imazu 6, 12, 14: the starboard alteration
-// the navigator misses"). The reference is the avoidability oracle's turn-and-hold family
+// that needs the helm hard over"). The reference is the avoidability oracle's turn-and-hold family
 // restricted to starboard turns, flown from the first detection (t = 0 here) by the
 // scenario's ship model, once with the oracle's hard heading loop (rudder saturating) and
 // once with the scenario's own P helm (Kp 0.08), both with the turn ordered at once.
