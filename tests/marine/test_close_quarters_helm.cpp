@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -149,4 +150,29 @@ TEST_CASE("close-quarters helm order: given only for a large alteration at close
             CHECK(rad_to_deg(r.samples[1].psi_ca_rad) > 0.0);  // the port alteration of before
         }
     }
+}
+
+TEST_CASE("close-quarters helm: a sweep's shared helm is used only for the ship it was built for",
+          "[marine][colreg][close_quarters]") {
+    const Scenario sc = load_scenario(std::string(MARINE_TEST_SCENARIO_DIR) + "/imazu/imazu-06.json");
+    const RuleEngines engines = load_rule_engines(sc);
+    const SimulationResult own = simulate(sc, engines);
+    const auto same = std::make_shared<const CloseQuartersHelm>(sc.ship, sc.avoidance.close_quarters_helm);
+    // A helm for a ship with a 20 deg rudder would predict (and fly) slower turns: were it
+    // used, the run would differ.
+    ShipParameters small_rudder = sc.ship;
+    small_rudder.max_rudder_deg = 20.0;
+    const auto other = std::make_shared<const CloseQuartersHelm>(small_rudder, sc.avoidance.close_quarters_helm);
+    for (const auto& helm : {same, other}) {
+        const SimulationResult r = simulate(sc, engines, helm);
+        REQUIRE(r.samples.size() == own.samples.size());
+        bool equal = true;
+        for (std::size_t k = 0; k < r.samples.size(); ++k) {
+            equal = equal && r.samples[k].ship.x_nm == own.samples[k].ship.x_nm &&
+                    r.samples[k].ship.y_nm == own.samples[k].ship.y_nm;
+        }
+        CHECK(equal);
+    }
+    const auto predicted = [](const CloseQuartersHelm& h) { return h.predicted_track_nm(0.0, 0.0, deg_to_rad(-105.0), 3.0).back(); };
+    CHECK((predicted(*same) - predicted(*other)).norm() > 0.05);
 }
