@@ -83,7 +83,8 @@ struct CollisionAvoidanceSettings {
     /// At close quarters, an alteration that needs a heading change of at least this (deg)
     /// is ordered with the helm hard over (`CloseQuartersHelm`) and predicted so. Smaller
     /// ones are left to the course controller: a watch officer orders "hard over" for a
-    /// large alteration in a hurry, not for every correction.
+    /// large alteration in a hurry, not for every correction. Above 180 (or
+    /// `close_quarters_nm` = 0) the order is never given.
     double close_quarters_turn_deg = 60.0;
     /// The close-quarters helm's loop and when it hands back to the course controller.
     CloseQuartersHelmSettings close_quarters_helm;
