@@ -96,13 +96,6 @@ void check_batch_bitwise(const fuzzy::Engine& engine, std::size_t rows, std::uin
     }
 }
 
-std::string number(double x) {
-    std::ostringstream text;
-    text.precision(17);
-    text << x;
-    return text.str();
-}
-
 // A random sole Sugeno grid over `levels` inputs: each a Ruspini partition of 2 to 9 terms
 // (ramps at both ends, triangles between, at random knots), listed in order or shuffled (then
 // the two terms that overlap on a piece are not neighbours in the list); a rule for every
@@ -115,35 +108,20 @@ std::string random_grid(std::mt19937_64& rng, std::size_t levels, bool shuffled,
         term_counts.push_back(count);
         const double lo = std::uniform_real_distribution<double>(-100, 0)(rng);
         const double hi = lo + std::uniform_real_distribution<double>(1, 200)(rng);
-        std::vector<double> knots{lo, hi};
-        while (knots.size() < count) knots.push_back(std::uniform_real_distribution<double>(lo, hi)(rng));
-        std::sort(knots.begin(), knots.end());
-        std::vector<std::string> terms;
-        for (std::size_t t = 0; t < count; ++t) {
-            std::string shape;
-            if (t == 0) {
-                shape = R"("type": "Ramp", "parameters": [)" + number(knots[1]) + ", " + number(knots[0]) + "]";
-            } else if (t + 1 == count) {
-                shape = R"("type": "Ramp", "parameters": [)" + number(knots[t - 1]) + ", " + number(knots[t]) + "]";
-            } else {
-                shape = R"("type": "Triangle", "parameters": [)" + number(knots[t - 1]) + ", " + number(knots[t]) +
-                        ", " + number(knots[t + 1]) + "]";
-            }
-            terms.push_back(R"({"name": "t)" + std::to_string(t) + R"(", )" + shape + "}");
-        }
+        std::vector<std::string> terms = fuzzy_test::ruspini_terms(rng, count, lo, hi);
         if (shuffled) std::shuffle(terms.begin(), terms.end(), rng);
         std::string list;
         for (const std::string& term : terms) list += (list.empty() ? "" : ", ") + term;
         const double span = hi - lo;
         inputs += std::string(i ? ", " : "") + R"({"name": "x)" + std::to_string(i) + R"(", "range": [)" +
-                  number(lo - (rng() % 2 ? 0.0 : 0.05 * span)) + ", " + number(hi) + R"(], "lock_range": )" +
+                  fuzzy_test::number_text(lo - (rng() % 2 ? 0.0 : 0.05 * span)) + ", " + fuzzy_test::number_text(hi) + R"(], "lock_range": )" +
                   (rng() % 2 ? "true" : "false") + R"(, "terms": [)" + list + "]}";
     }
     std::string constants;
     for (int c = 0; c < 6; ++c) {
         constants += std::string(c ? ", " : "") + R"({"name": "c)" + std::to_string(c) +
                      R"(", "type": "Constant", "parameters": [)" +
-                     number(std::uniform_real_distribution<double>(-90, 90)(rng)) + "]}";
+                     fuzzy_test::number_text(std::uniform_real_distribution<double>(-90, 90)(rng)) + "]}";
     }
     std::size_t cells = 1;
     for (const std::size_t count : term_counts) cells *= count;

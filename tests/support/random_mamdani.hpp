@@ -25,16 +25,13 @@ inline std::string number_text(double x) {
     return text.str();
 }
 
-// A Ruspini partition of 2 to 6 terms over [lo, hi] (ramps at both ends, triangles between):
-// paired inputs, as the fast paths need them.
-inline std::string random_partition(std::mt19937_64& rng, const std::string& name, std::size_t& count) {
-    count = 2 + rng() % 5;
-    const double lo = std::uniform_real_distribution<double>(-50, 0)(rng);
-    const double hi = lo + std::uniform_real_distribution<double>(1, 100)(rng);
+// The terms t0, t1, ... of a Ruspini partition of `count` terms over [lo, hi]: ramps at both
+// ends, triangles between, at random knots (JSON objects, in order).
+inline std::vector<std::string> ruspini_terms(std::mt19937_64& rng, std::size_t count, double lo, double hi) {
     std::vector<double> knots{lo, hi};
     while (knots.size() < count) knots.push_back(std::uniform_real_distribution<double>(lo, hi)(rng));
     std::sort(knots.begin(), knots.end());
-    std::string terms;
+    std::vector<std::string> terms;
     for (std::size_t t = 0; t < count; ++t) {
         std::string shape;
         if (t == 0) {
@@ -45,8 +42,18 @@ inline std::string random_partition(std::mt19937_64& rng, const std::string& nam
             shape = R"("type": "Triangle", "parameters": [)" + number_text(knots[t - 1]) + ", " +
                     number_text(knots[t]) + ", " + number_text(knots[t + 1]) + "]";
         }
-        terms += std::string(t ? ", " : "") + R"({"name": "t)" + std::to_string(t) + R"(", )" + shape + "}";
+        terms.push_back(R"({"name": "t)" + std::to_string(t) + R"(", )" + shape + "}");
     }
+    return terms;
+}
+
+// An input partitioned into 2 to 6 terms (paired inputs, as the fast paths need them).
+inline std::string random_partition(std::mt19937_64& rng, const std::string& name, std::size_t& count) {
+    count = 2 + rng() % 5;
+    const double lo = std::uniform_real_distribution<double>(-50, 0)(rng);
+    const double hi = lo + std::uniform_real_distribution<double>(1, 100)(rng);
+    std::string terms;
+    for (const std::string& term : ruspini_terms(rng, count, lo, hi)) terms += (terms.empty() ? "" : ", ") + term;
     return R"({"name": ")" + name + R"(", "range": [)" + number_text(lo) + ", " + number_text(hi) +
            R"(], "lock_range": )" + (rng() % 2 ? "true" : "false") + R"(, "terms": [)" + terms + "]}";
 }
