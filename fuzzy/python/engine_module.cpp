@@ -217,6 +217,9 @@ so several Python threads may evaluate at once. It pickles as its JSON text.)doc
 Evaluates every row (k inputs in input order) on THREADS threads (0: all cores), equal to
 evaluate() row by row bit for bit. A C-contiguous float64 array is read in place, without a
 copy; anything else is converted once. The GIL is released while it runs.)doc")
+        .def_property_readonly("batch_path", &fuzzy::Engine::batch_path,
+                               "How evaluate_batch() runs it: 'vector, Sugeno grid', 'vector, piecewise-linear "
+                               "Mamdani' (several rows per vector instruction) or 'row by row'.")
         .def("explain", &explain, py::arg("inputs"),
              "explain(inputs: dict or sequence) -> dict with 'inputs', 'fired' (block, rule, text, activation, "
              "contributions: output, term, value, share) and 'outputs'.")

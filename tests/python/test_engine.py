@@ -252,6 +252,14 @@ def peak_bytes(call):
     return peak
 
 
+def test_batch_path_names_the_vector_code_and_the_track_keeping_batch_equals_rows(paper, track):
+    assert paper.batch_path == "vector, Sugeno grid"
+    assert track.batch_path == "vector, piecewise-linear Mamdani"
+    rows = np.random.default_rng(16).uniform(-0.5, 5.5, size=(1001, 1))
+    one = np.array([track.evaluate(r) for r in rows])
+    assert track.evaluate_batch(rows, threads=1).tobytes() == one.tobytes()
+
+
 def test_batch_reads_a_c_contiguous_float64_array_in_place(paper):
     # NumPy reports its buffers to tracemalloc: a copy of the 32 MB input would show in the
     # peak. The C-contiguous input allocates only the 8 MB result; a Fortran-ordered one is
