@@ -4,7 +4,7 @@
 // infinities, denormals and huge values all occur.
 // Property: no crash, no sanitizer report, and every output is its default or, when the output
 // is locked or Mamdani (integrating over its range), within its range; the allocating
-// overload agrees with the fast path exactly, and explain() up to rounding.
+// overload and evaluate_batch() agree with the fast path exactly, and explain() up to rounding.
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -239,6 +240,30 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const double tolerance = 1e-12 * std::max(1.0, std::abs(outputs[o]));
         if (!same(e, outputs[o]) && !(std::abs(e - outputs[o]) <= tolerance)) {
             fail(engine, o, e, "explain() differs from evaluate()");
+        }
+    }
+
+    // evaluate_batch() over 19 rows made of the same bytes (a vector path takes whole vectors
+    // of them, the rest go row by row) equals evaluate() row after row, bit for bit.
+    const std::size_t width = inputs.size();
+    const std::size_t doubles = size / sizeof(double);
+    if (width > 0 && doubles > 0) {
+        constexpr std::size_t kRows = 19;
+        std::vector<double> rows(kRows * width);
+        for (std::size_t k = 0; k < rows.size(); ++k) {
+            std::memcpy(&rows[k], data + (k % doubles) * sizeof(double), sizeof(double));
+        }
+        std::vector<double> batch(kRows * outputs.size());
+        engine.evaluate_batch(rows, batch, 1);
+        fuzzy::Workspace in_order = engine.make_workspace();
+        std::vector<double> one(outputs.size());
+        for (std::size_t r = 0; r < kRows; ++r) {
+            engine.evaluate(std::span<const double>(rows).subspan(r * width, width), one, in_order);
+            for (std::size_t o = 0; o < outputs.size(); ++o) {
+                if (!same(batch[r * outputs.size() + o], one[o])) {
+                    fail(engine, o, batch[r * outputs.size() + o], "evaluate_batch() differs from evaluate()");
+                }
+            }
         }
     }
     return 0;
