@@ -94,8 +94,8 @@ SimdRowsDone cube_grid_rows(const SimdSugenoGrid& grid, const double* HWY_RESTRI
     const VI row_offsets = hn::Mul(hn::Iota(di, 0), hn::Set(di, static_cast<std::int64_t>(width)));
     std::array<V, kMaxLoadedColumns> columns;
     for (; r + kLanes <= rows; r += kLanes) {
-        // Not RowBlock: this, the hottest loop, keeps its columns in registers only so
-        // (RowBlock measured 18% slower here, its members spilled to the stack).
+        // Not RowBlock: this, the hottest loop, keeps its columns in locals (with RowBlock and
+        // the flagging loop inlined it measured 12-18% slower, more of it on the stack).
         const double* block = inputs + r * width;
         if (width <= kMaxLoadedColumns) load_columns(block, width, columns.data());
         const auto column = [&](std::size_t i) {
