@@ -30,6 +30,20 @@ constexpr double kSideTolerance = 0.15;
 // Below this best score no candidate passes beyond 0.6 nm (with the default pass distance
 // and safety radius): the navigator then maximises the predicted pass.
 constexpr double kSafeEnough = 0.2;
+// The return's ordered heading leads the present heading by at most this (rad), on the side
+// the blend turns.
+constexpr double kReturnLead = deg_to_rad(150.0);
+
+// The blend's turn from the track-keeping heading to the reference (rad). After an
+// alteration of more than 90 deg the track-keeping heading may lie nearly astern of the
+// reference; the blend then goes back the way the ship turned (through the original course),
+// not on round the other side, which made a full circle.
+double return_diff_rad(double reference_rad, double psi_tk_rad, double release_side) noexcept {
+    double diff = angle_diff_rad(reference_rad, psi_tk_rad);
+    if (release_side < 0.0 && diff > deg_to_rad(150.0)) diff -= 2.0 * pi;
+    if (release_side > 0.0 && diff < -deg_to_rad(150.0)) diff += 2.0 * pi;
+    return diff;
+}
 
 }  // namespace
 
@@ -101,13 +115,16 @@ double ColregNavigator::close_quarters_rudder_rad(double desired_heading_rad, do
 }
 
 double ColregNavigator::base_heading_rad(double psi_tk_rad) const noexcept {
-    double diff = angle_diff_rad(reference_rad_, psi_tk_rad);
-    // After an alteration of more than 90 deg the track-keeping heading may lie nearly astern
-    // of the reference; the blend then goes back the way the ship turned (through the
-    // original course), not on round the other side, which made a full circle.
-    if (release_side_ < 0.0 && diff > deg_to_rad(150.0)) diff -= 2.0 * pi;
-    if (release_side_ > 0.0 && diff < -deg_to_rad(150.0)) diff += 2.0 * pi;
-    return wrap_rad(psi_tk_rad + engagement_ * diff);
+    const double diff = return_diff_rad(reference_rad_, psi_tk_rad, release_side_);
+    const double base = wrap_rad(psi_tk_rad + engagement_ * diff);
+    if (return_turn_ == 0.0) return base;
+    // The blend (engagement weight 0.5/min) may swing the heading faster than the helm turns
+    // the ship (20-35 deg/min): the ordered heading is kept within kReturnLead of the present
+    // heading on the side the blend turns, so that the heading error never passes 180 deg and
+    // the course controller turns the way the blend chose, not round the other side.
+    const double lead = return_turn_ * angle_diff_rad(base, heading_rad_);
+    if (lead <= kReturnLead && lead >= -kReturnLead) return base;
+    return wrap_rad(heading_rad_ + return_turn_ * kReturnLead);
 }
 
 // The fuzzy conjunction (minimum) of a candidate's side acceptability, safety and resolution.
@@ -198,13 +215,18 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
         // ship points, even in the middle of a turn back to the track.
         reference_rad_ = wrap_rad(own.heading_rad - offset_rad_);
         engagement_ = 1.0;
+        return_turn_ = 0.0;
     } else if (!any_engaged && was_engaged_) {
         // Released: the offset in force joins the reference, which the engagement weight
         // then blends back into the track-keeping heading, without a jump.
         release_side_ = offset_rad_ < 0.0 ? -1.0 : offset_rad_ > 0.0 ? 1.0 : 0.0;
         reference_rad_ = wrap_rad(reference_rad_ + offset_rad_);
         offset_rad_ = 0.0;
+        // The blend turns from the reference towards the track-keeping heading.
+        const double diff = return_diff_rad(reference_rad_, own.return_heading_rad, release_side_);
+        return_turn_ = diff > 0.0 ? -1.0 : diff < 0.0 ? 1.0 : 0.0;
     }
+    heading_rad_ = own.heading_rad;
     was_engaged_ = any_engaged;
     for (std::size_t i = 0; i < n; ++i) {
         ColregTarget& t = targets_[i];
@@ -448,6 +470,11 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
     const double max_w = settings_.engagement_rate_per_min * dt_min;
     engagement_ += std::clamp((any_engaged ? 1.0 : 0.0) - engagement_, -max_w, max_w);
     out.engagement = engagement_;
+    // The return ends once the blend is out and the ship heads within 90 deg of the track.
+    if (!any_engaged && engagement_ <= 0.0 &&
+        std::abs(angle_diff_rad(own.return_heading_rad, own.heading_rad)) < 0.5 * pi) {
+        return_turn_ = 0.0;
+    }
     out.active = any_engaged || std::abs(offset_rad_) > 1e-9 || engagement_ > 1e-9;
     return out;
 }

@@ -217,3 +217,15 @@ TEST_CASE("COLREG navigator: the alteration ramps, psi_d has no jump beyond the 
     CHECK(altered);  // C1 head-on: at least 30 deg to starboard
     CHECK(*r.summary.min_distance_nm >= 0.5);
 }
+
+TEST_CASE("COLREG navigator: the return after a large alteration turns back the way it chose",
+          "[marine][colreg][return]") {
+    // Encounter 7436 of `mvff sweep --seed 1` (exported with --export --index 7436): released
+    // after alterations of 105-120 deg to starboard, the blend took the desired heading round
+    // by port faster than the helm turns the ship; the heading error passed 180 deg and the
+    // course controller turned to starboard instead, a full circle (heading span 390 deg).
+    const Scenario sc = load_scenario(std::string(MARINE_TEST_DATA_DIR) + "/sweep-1-7436.json");
+    const SimulationResult r = simulate(sc);
+    CHECK(r.summary.heading_span_deg < 360.0);
+    CHECK(*r.summary.min_distance_nm >= sc.safety_radius_nm);
+}
