@@ -114,7 +114,7 @@ double ColregNavigator::close_quarters_rudder_rad(double desired_heading_rad, do
     return helm_->rudder_command_rad(desired_heading_rad, heading_rad, yaw_rate_rad_per_min);
 }
 
-double ColregNavigator::base_heading_rad(double psi_tk_rad) const noexcept {
+double ColregNavigator::base_heading_rad(double psi_tk_rad, double heading_rad) const noexcept {
     const double diff = return_diff_rad(reference_rad_, psi_tk_rad, release_side_);
     const double base = wrap_rad(psi_tk_rad + engagement_ * diff);
     if (return_turn_ == 0.0) return base;
@@ -122,9 +122,9 @@ double ColregNavigator::base_heading_rad(double psi_tk_rad) const noexcept {
     // the ship (20-35 deg/min): the ordered heading is kept within kReturnLead of the present
     // heading on the side the blend turns, so that the heading error never passes 180 deg and
     // the course controller turns the way the blend chose, not round the other side.
-    const double lead = return_turn_ * angle_diff_rad(base, heading_rad_);
+    const double lead = return_turn_ * angle_diff_rad(base, heading_rad);
     if (lead <= kReturnLead && lead >= -kReturnLead) return base;
-    return wrap_rad(heading_rad_ + return_turn_ * kReturnLead);
+    return wrap_rad(heading_rad + return_turn_ * kReturnLead);
 }
 
 // The fuzzy conjunction (minimum) of a candidate's side acceptability, safety and resolution.
@@ -226,7 +226,6 @@ AvoidanceOutput ColregNavigator::update(const OwnShipState& own,
         const double diff = return_diff_rad(reference_rad_, own.return_heading_rad, release_side_);
         return_turn_ = diff > 0.0 ? -1.0 : diff < 0.0 ? 1.0 : 0.0;
     }
-    heading_rad_ = own.heading_rad;
     was_engaged_ = any_engaged;
     for (std::size_t i = 0; i < n; ++i) {
         ColregTarget& t = targets_[i];

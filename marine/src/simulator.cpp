@@ -179,7 +179,7 @@ SimulationResult simulate(const Scenario& sc, const RuleEngines& engines,
             }
             double base = psi_tk;
             if (colreg) {
-                base = colreg->base_heading_rad(psi_tk);
+                base = colreg->base_heading_rad(psi_tk, ship.heading_rad);
             } else if (sc.avoidance.hold_course_while_avoiding && tk.region == Region::safe) {
                 base = psi_tk + av.engagement * angle_diff_rad(course, psi_tk);
             }

@@ -98,9 +98,9 @@ public:
 
     /// The heading to steer before the avoidance offset: the track-keeping heading
     /// `psi_tk_rad` blended towards the reference course by the engagement weight; during the
-    /// return after a release, kept within 150 deg of the own heading at the last update on
-    /// the side the blend turns (so the heading error never wraps past 180 deg).
-    [[nodiscard]] double base_heading_rad(double psi_tk_rad) const noexcept;
+    /// return after a release, kept within 150 deg of the own heading `heading_rad` on the
+    /// side the blend turns (so the heading error never wraps past 180 deg).
+    [[nodiscard]] double base_heading_rad(double psi_tk_rad, double heading_rad) const noexcept;
 
     /// The close-quarters helm's rudder command (rad, positive to port), for the inner steps
     /// while the last update's `AvoidanceOutput::close_quarters_helm` is set.
@@ -150,7 +150,6 @@ private:
     double reference_rad_ = 0.0;
     double release_side_ = 0.0;  ///< side of the alteration at the last release (-1 starboard)
     double return_turn_ = 0.0;   ///< side the return blend turns (-1 starboard), 0 when none
-    double heading_rad_ = 0.0;   ///< the own heading at the last update
     std::shared_ptr<const CloseQuartersHelm> helm_;
     bool close_quarters_order_ = false;  ///< the close-quarters helm order is in force
     bool was_engaged_ = false;
